@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(dmptk VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(DMPTK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(DMPTK_TESTS "Build the test suite" ON)
+option(DMPTK_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DMPTK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+
+# Executables in bin/, libdmptk in lib/, in the build tree as when installed,
+# so that one relative RPATH serves both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+
+add_subdirectory(libcore)
+add_subdirectory(tools)
+add_subdirectory(share)
+
+if(DMPTK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DMPTK_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,48 @@
+# dmptk: the two commands are `make demo` and `make test` (see README.md).
+# This is a thin wrapper around CMake; it installs missing Debian build
+# dependencies first (as root, or through sudo).
+
+JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
+RELEASE   ?= build/release
+ASAN      ?= build/asan
+PREFIX    ?= /usr/local
+DEPS      := cmake make g++ pkg-config libeigen3-dev libceres-dev liburdfdom-dev \
+             googletest libgtest-dev libgmock-dev libbenchmark-dev mandoc
+
+.PHONY: all deps release asan demo test bench clean
+
+all: release
+
+deps:
+	@missing=""; \
+	for p in $(DEPS); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make: installing missing build dependencies:$$missing"; \
+	  sudo=""; [ "$$(id -u)" -eq 0 ] || sudo=sudo; \
+	  $$sudo apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+release: deps
+	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DDMPTK_TESTS=OFF -DDMPTK_BENCH=ON >/dev/null
+	cmake --build $(RELEASE) -j $(JOBS)
+
+asan: deps
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDMPTK_SANITIZE=ON -DDMPTK_TESTS=ON -DDMPTK_BENCH=OFF >/dev/null
+	cmake --build $(ASAN) -j $(JOBS)
+
+# The main job on the shipped data.
+demo: release
+	@sh share/demo.sh $(RELEASE)/bin
+
+# The whole test suite, built with AddressSanitizer and UBSan.
+test: asan
+	cd $(ASAN) && ctest --output-on-failure -j $(JOBS)
+
+bench: release
+	@sh bench/run.sh $(RELEASE)
+
+clean:
+	rm -rf build

@@ -1,0 +1,20 @@
+add_library(dmptk SHARED
+  src/cli.cpp
+  src/differentiate.cpp
+  src/dmp.cpp
+  src/error.cpp
+  src/fit.cpp
+  src/io.cpp
+  src/rng.cpp
+  src/rollout.cpp
+  src/table.cpp
+  src/table_io.cpp
+  src/trajectory.cpp
+)
+add_library(dmptk::dmptk ALIAS dmptk)
+target_include_directories(dmptk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(dmptk PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres)
+target_compile_definitions(dmptk PRIVATE DMPTK_VERSION="${PROJECT_VERSION}")
+set_target_properties(dmptk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)

@@ -1,0 +1,43 @@
+// What every tool shares (DESIGN §8): the run wrapper that turns errors into
+// one line on stderr and an exit status, and option-value parsing.
+#pragma once
+
+#include "dmptk/error.hpp"
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace dmptk::cli {
+
+// The tool's name, for messages: the one piece of global state a tool keeps.
+const std::string& tool_name();
+
+// Runs `body` as the tool `name`: returns its status, or prints
+// "name: where: message" (usage errors add "(try 'name --help')") and returns 1 or 2.
+int run(const char* name, const std::function<int()>& body);
+
+// getopt_long's answer for an unknown option or a missing argument, as a usage error.
+// Call with the value getopt_long returned ('?' or ':') and argv.
+[[noreturn]] void bad_option(int code, char** argv);
+
+// Prints "name (dmptk) VERSION" on stdout.
+void print_version();
+
+double parse_double(std::string_view option, std::string_view text);
+double parse_positive(std::string_view option, std::string_view text);
+int parse_int(std::string_view option, std::string_view text, int min, int max);
+// "name=value[,name=value...]"; names must be valid column names.
+std::vector<std::pair<std::string, double>> parse_assignments(std::string_view option, std::string_view text);
+// One of `choices`; returns its index.
+int parse_choice(std::string_view option, std::string_view text, const std::vector<std::string_view>& choices);
+
+// Re-throws an error raised without a location as one at `where`.
+void at(const std::string& where, const std::function<void()>& body);
+
+// Only one positional FILE is allowed; returns it, or "-".
+std::string single_input(int argc, char** argv, int optind);
+
+}  // namespace dmptk::cli

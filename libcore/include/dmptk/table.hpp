@@ -1,0 +1,53 @@
+// The table: named float64 columns with metadata, the unit of every pipe (DESIGN §3).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace dmptk {
+
+// Rows are contiguous, as in both file forms.
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct Table {
+  std::vector<std::pair<std::string, std::string>> metadata;  // in file order
+  std::vector<std::string> notes;                              // '#' lines that are not key=value
+  std::vector<std::string> columns;
+  RowMatrix data;  // rows x columns
+  // Where the table came from, for messages: "file:line" of its header, or "file: byte N".
+  std::string origin;
+
+  Eigen::Index rows() const { return data.rows(); }
+  Eigen::Index cols() const { return data.cols(); }
+
+  std::optional<std::string_view> meta(std::string_view key) const;
+  // Replaces the value of `key`, or appends it.
+  void set_meta(std::string_view key, std::string value);
+  void set_meta(std::string_view key, double value);
+  // Index of a column, or -1.
+  Eigen::Index column_index(std::string_view name) const;
+  // Index of a column; throws Error naming the table if it is absent.
+  Eigen::Index require_column(std::string_view name) const;
+  // A numeric metadata value; throws Error if present but not a finite number.
+  std::optional<double> meta_number(std::string_view key) const;
+  // Throws Error unless metadata kind is absent or equals `kind`.
+  void expect_kind(std::string_view kind) const;
+};
+
+// [A-Za-z_][A-Za-z0-9_.]*  (column names and metadata keys)
+bool valid_name(std::string_view name);
+
+// Parses a whole string as a finite double (C locale, optional leading '+').
+// Returns nullopt and sets `why` when it is not one.
+std::optional<double> parse_number(std::string_view text, std::string* why = nullptr);
+
+// Checks what every table must satisfy: valid unique names, finite values,
+// a strictly increasing `t` column. `where_row(i)` names row i for messages.
+void validate_names(const std::vector<std::string>& columns, const std::string& where);
+
+}  // namespace dmptk

@@ -1,0 +1,278 @@
+// The Ceres-heavy translation unit of the DMP fit.
+#include "dmptk/fit.hpp"
+
+#include "dmptk/error.hpp"
+#include "dmptk/io.hpp"
+#include "dmptk/rollout.hpp"
+
+#include <ceres/ceres.h>
+#include <glog/logging.h>
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+
+namespace dmptk {
+
+const char* to_string(FitMethod method) {
+  switch (method) {
+    case FitMethod::lwr: return "lwr";
+    case FitMethod::ls: return "ls";
+    case FitMethod::ceres: return "ceres";
+  }
+  return "?";
+}
+
+const char* to_string(RobustLoss loss) {
+  switch (loss) {
+    case RobustLoss::none: return "none";
+    case RobustLoss::huber: return "huber";
+    case RobustLoss::cauchy: return "cauchy";
+  }
+  return "?";
+}
+
+namespace {
+
+// glog would print multi-line noise on stderr; tools report errors themselves.
+void quiet_ceres() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    FLAGS_logtostderr = true;
+    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("dmptk");
+  });
+}
+
+// Residual of one sample in trajectory space: s_j . p - y_j, linear in p = [y0, g, v].
+class SampleResidual final : public ceres::CostFunction {
+ public:
+  SampleResidual(const double* sensitivity, int size, double target) : s_(sensitivity), target_(target) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(size);
+  }
+  bool Evaluate(double const* const* p, double* residual, double** jacobian) const override {
+    const int size = parameter_block_sizes()[0];
+    double r = -target_;
+    for (int i = 0; i < size; ++i) r += s_[i] * p[0][i];
+    residual[0] = r;
+    if (jacobian && jacobian[0])
+      for (int i = 0; i < size; ++i) jacobian[0][i] = s_[i];
+    return true;
+  }
+
+ private:
+  const double* s_;
+  double target_;
+};
+
+// sqrt(lambda) v: the ridge on the forcing weights (not on y0 and g).
+class RidgeResidual final : public ceres::CostFunction {
+ public:
+  RidgeResidual(int size, double root_lambda) : size_(size), root_lambda_(root_lambda) {
+    set_num_residuals(size - 2);
+    mutable_parameter_block_sizes()->push_back(size);
+  }
+  bool Evaluate(double const* const* p, double* residual, double** jacobian) const override {
+    for (int i = 2; i < size_; ++i) residual[i - 2] = root_lambda_ * p[0][i];
+    if (jacobian && jacobian[0]) {
+      std::fill(jacobian[0], jacobian[0] + (size_ - 2) * size_, 0.0);
+      for (int i = 2; i < size_; ++i) jacobian[0][(i - 2) * size_ + i] = root_lambda_;
+    }
+    return true;
+  }
+
+ private:
+  int size_;
+  double root_lambda_;
+};
+
+double median(Eigen::VectorXd v) {
+  std::sort(v.data(), v.data() + v.size());
+  const Eigen::Index n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Columns: response of y(t_j) to y0, to g and to each v_k = amplitude * w_k, all
+// through the same discrete integrator that dmp-run uses (so the fit is exact for it).
+Eigen::MatrixXd sensitivities(const Trajectory& demo, const DmpConstants& constants, int basis, double tau) {
+  Dmp unit;
+  unit.constants = constants;
+  unit.constants.forcing_scale = ForcingScale::none;
+  unit.tau = tau;
+  const int size = basis + 2;
+  unit.dofs.resize(static_cast<std::size_t>(size), "p");
+  unit.y0 = Eigen::VectorXd::Zero(size);
+  unit.g = Eigen::VectorXd::Zero(size);
+  unit.w = Eigen::MatrixXd::Zero(basis, size);
+  unit.y0[0] = 1;
+  unit.g[1] = 1;
+  for (int k = 0; k < basis; ++k) unit.w(k, k + 2) = 1;
+  Integrator integrator;
+  Eigen::MatrixXd s;
+  integrator.positions_at(unit, demo.t, s);
+  return s;
+}
+
+Eigen::MatrixXd solve_ridge(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double ridge) {
+  Eigen::MatrixXd ata = a.transpose() * a;
+  const double lambda = ridge * ata.trace() / static_cast<double>(ata.rows());
+  ata.diagonal().array() += lambda;
+  return ata.ldlt().solve(a.transpose() * b);
+}
+
+void fit_trajectory_space(const Trajectory& demo, const FitOptions& options, Dmp& dmp, const Eigen::VectorXd& amplitude) {
+  quiet_ceres();
+  const int n = dmp.basis_size();
+  const int size = n + 2;
+  const Eigen::MatrixXd s = sensitivities(demo, dmp.constants, n, dmp.tau);
+  // Row-major copy so that each residual sees its contiguous row.
+  const RowMatrix rows = s;
+  Eigen::MatrixXd sts = s.rightCols(n).transpose() * s.rightCols(n);
+  const double lambda = options.ridge * sts.trace() / n;
+  for (int d = 0; d < dmp.dof_count(); ++d) {
+    Eigen::VectorXd p(size);
+    p[0] = dmp.y0[d];
+    p[1] = dmp.g[d];
+    p.tail(n) = dmp.w.col(d) * amplitude[d];
+    const Eigen::VectorXd target = demo.y.col(d);
+    const Eigen::VectorXd residual = s * p - target;
+    double scale = options.loss_scale;
+    if (scale < 0) {
+      const double sigma = 1.4826 * median((residual.array() - median(residual)).abs().matrix());
+      const double range = target.maxCoeff() - target.minCoeff();
+      scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) * std::max(sigma, 1e-9 * range + 1e-12);
+    }
+    std::unique_ptr<ceres::LossFunction> loss;
+    if (options.loss == RobustLoss::huber) loss = std::make_unique<ceres::HuberLoss>(scale);
+    if (options.loss == RobustLoss::cauchy) loss = std::make_unique<ceres::CauchyLoss>(scale);
+    ceres::Problem::Options problem_options;
+    problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(problem_options);
+    for (Eigen::Index j = 0; j < rows.rows(); ++j)
+      problem.AddResidualBlock(new SampleResidual(rows.row(j).data(), size, target[j]), loss.get(), p.data());
+    if (lambda > 0) problem.AddResidualBlock(new RidgeResidual(size, std::sqrt(lambda)), nullptr, p.data());
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.max_num_iterations = options.max_iterations;
+    solver.function_tolerance = 1e-12;
+    solver.parameter_tolerance = 1e-12;
+    solver.gradient_tolerance = 1e-14;
+    solver.logging_type = ceres::SILENT;
+    solver.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+    if (!summary.IsSolutionUsable() || !p.allFinite())
+      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] + "' failed: " + summary.message);
+    dmp.y0[d] = p[0];
+    dmp.g[d] = p[1];
+    dmp.w.col(d) = p.tail(n) / amplitude[d];
+  }
+}
+
+bool reserved_parameter(const std::string& key) {
+  static const char* reserved[] = {"kind", "alpha_z", "beta_z", "alpha_x", "basis", "width_scale",
+                                   "forcing_scale", "fit", "sample_dt", "tau", "t"};
+  for (const char* r : reserved)
+    if (key == r) return true;
+  return key.starts_with("y0.") || key.starts_with("g.") || (key.size() > 1 && key[0] == 'w' && std::isdigit(static_cast<unsigned char>(key[1])));
+}
+
+}  // namespace
+
+void forcing_targets(const Trajectory& demo, const DmpConstants& c, double tau, const Eigen::VectorXd& g,
+                     const DifferentiatorOptions& differentiator, Eigen::VectorXd& x, Eigen::MatrixXd& targets) {
+  Eigen::MatrixXd yd = demo.yd, ydd = demo.ydd;
+  if (yd.size() == 0 || ydd.size() == 0) {
+    Eigen::MatrixXd vel, acc;
+    differentiate(demo.t, demo.y, differentiator, vel, acc);
+    if (yd.size() == 0) yd = vel;
+    if (ydd.size() == 0) ydd = acc;
+  }
+  x = (-(c.alpha_x / tau) * (demo.t.array() - demo.t[0])).exp();
+  // Equation (1) with z = tau y' solved for f.
+  targets = tau * tau * ydd.array() - c.alpha_z * (c.beta_z * (g.transpose().replicate(demo.samples(), 1) - demo.y).array() - tau * yd.array());
+}
+
+Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
+  if (std::string why = constants_problem(options.constants, options.basis); !why.empty()) throw_usage(why);
+  const Eigen::Index samples = demo.samples();
+  if (samples < 2) throw_data("", "a demonstration needs at least two samples");
+  if (options.basis > samples)
+    throw_data("", std::to_string(options.basis) + " basis functions need at least as many samples; the demonstration has " +
+                       std::to_string(samples));
+  Dmp dmp;
+  dmp.constants = options.constants;
+  dmp.dofs = demo.dofs;
+  dmp.tau = demo.t[samples - 1] - demo.t[0];
+  dmp.y0 = demo.y.row(0).transpose();
+  dmp.g = demo.y.row(samples - 1).transpose();
+  const int n = options.basis;
+  const int dofs = demo.dof_count();
+
+  Eigen::VectorXd amplitude = Eigen::VectorXd::Ones(dofs);
+  if (options.constants.forcing_scale == ForcingScale::amplitude) {
+    amplitude = dmp.g - dmp.y0;
+    for (int d = 0; d < dofs; ++d)
+      if (amplitude[d] == 0)
+        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" + demo.dofs[static_cast<std::size_t>(d)] +
+                           "' ends where it starts");
+  }
+
+  Eigen::VectorXd x;
+  Eigen::MatrixXd targets;
+  forcing_targets(demo, options.constants, dmp.tau, dmp.g, options.differentiator, x, targets);
+  const Basis basis(n, options.constants);
+  Eigen::MatrixXd v(n, dofs);  // amplitude * w
+  if (options.method == FitMethod::lwr) {
+    Eigen::VectorXd psi(n);
+    Eigen::MatrixXd numerator = Eigen::MatrixXd::Zero(n, dofs);
+    Eigen::VectorXd denominator = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index j = 0; j < samples; ++j) {
+      basis.activations(x[j], psi);
+      numerator.noalias() += (psi * x[j]) * targets.row(j);
+      denominator += psi * (x[j] * x[j]);
+    }
+    for (int k = 0; k < n; ++k) {
+      if (!(denominator[k] > 0))
+        throw_data("", "basis function " + std::to_string(k + 1) + " covers no sample; use fewer basis functions");
+      v.row(k) = numerator.row(k) / denominator[k];
+    }
+  } else {
+    Eigen::MatrixXd design(samples, n);
+    Eigen::VectorXd phi(n), dphi(n), scratch(n);
+    for (Eigen::Index j = 0; j < samples; ++j) {
+      basis.normalised(x[j], phi, dphi, scratch);
+      design.row(j) = (phi * x[j]).transpose();
+    }
+    v = solve_ridge(design, targets, options.ridge);
+  }
+  dmp.w = v * amplitude.cwiseInverse().asDiagonal();
+  if (!dmp.w.allFinite()) throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");
+  if (options.method == FitMethod::ceres) fit_trajectory_space(demo, options, dmp, amplitude);
+
+  for (const auto& [key, value] : demo.metadata) {
+    if (reserved_parameter(key)) continue;
+    if (auto number = parse_number(value)) dmp.parameters.emplace_back(key, *number);
+  }
+  dmp.extra_metadata.emplace_back("fit", to_string(options.method));
+  dmp.extra_metadata.emplace_back("sample_dt", format_number(dmp.tau / static_cast<double>(samples - 1)));
+  return dmp;
+}
+
+FitReport reproduction_error(const Dmp& dmp, const Trajectory& demo) {
+  Integrator integrator;
+  Eigen::MatrixXd y;
+  integrator.positions_at(dmp, demo.t, y);
+  FitReport report;
+  const Eigen::MatrixXd error = y - demo.y;
+  report.range = demo.y.colwise().maxCoeff() - demo.y.colwise().minCoeff();
+  report.rms = (error.array().square().colwise().sum() / static_cast<double>(demo.samples())).sqrt().transpose();
+  report.max_abs = error.array().abs().colwise().maxCoeff().transpose();
+  return report;
+}
+
+}  // namespace dmptk

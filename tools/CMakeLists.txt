@@ -1,0 +1,6 @@
+set(DMPTK_TOOLS dmp-fit dmp-run)
+foreach(tool ${DMPTK_TOOLS})
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE dmptk)
+endforeach()
+set(DMPTK_TOOLS ${DMPTK_TOOLS} PARENT_SCOPE)

@@ -1,0 +1,116 @@
+// dmp-fit: a demonstration (trajectory table) -> one dmp row (paper eqs. (1)-(4)).
+#include "dmptk/cli.hpp"
+#include "dmptk/fit.hpp"
+#include "dmptk/table_io.hpp"
+
+#include <getopt.h>
+
+#include <cstdio>
+
+namespace {
+
+const char* help = R"(Usage: dmp-fit [OPTIONS] [FILE]
+Fit a dynamic movement primitive to each demonstration (trajectory table) of
+FILE or standard input, and write one dmp table (one row) per demonstration.
+
+  -n, --basis N            basis functions per DOF (default 25)
+  -m, --method M           lwr, ls (default) or ceres (robust, trajectory space)
+      --alpha-z A          alpha_z of eq. (1) (default 48)
+      --beta-z B           beta_z of eq. (1) (default alpha_z/4)
+      --alpha-x A          alpha_x of eq. (3) (default 2)
+      --width-scale S      basis widths h_k = S/(c_{k+1}-c_k)^2 (default 1)
+      --forcing-scale F    none (default, as in the paper) or amplitude: f times (g-y0)
+      --ridge R            relative ridge of the least-squares fits (default 1e-9)
+      --window K           differentiator half-window in samples (default 3)
+      --loss L             ceres loss: huber (default), cauchy or none
+      --loss-scale S       ceres loss scale in position units (default: from the data)
+      --max-iterations N   ceres iterations at most (default 100)
+      --report             print the reproduction error per DOF on stderr
+  -o, --output FILE        write to FILE (atomically) instead of standard output
+      --binary             write binary tables
+  -q, --quiet              no report, even with --report
+  -h, --help               show this help and exit
+  -V, --version            show the version and exit
+
+tau is the demonstration's duration, y0 and g its first and last samples.
+Velocity (yd.<dof>) and acceleration (ydd.<dof>) columns are used when present.
+See dmp-fit(1) and dmptk-table(5).
+)";
+
+void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::string& origin) {
+  const dmptk::FitReport r = dmptk::reproduction_error(dmp, demo);
+  std::fprintf(stderr, "dmp-fit: %s: reproduction error (%s, %d basis)\n", origin.c_str(),
+               dmp.extra_metadata.front().second.c_str(), dmp.basis_size());
+  std::fprintf(stderr, "  %-12s %12s %12s %12s %10s\n", "dof", "range", "rms", "max", "rms/range");
+  for (int d = 0; d < dmp.dof_count(); ++d)
+    std::fprintf(stderr, "  %-12s %12.6g %12.6g %12.6g %9.4f%%\n", dmp.dofs[static_cast<std::size_t>(d)].c_str(),
+                 r.range[d], r.rms[d], r.max_abs[d], r.range[d] > 0 ? 100 * r.rms[d] / r.range[d] : 0.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return dmptk::cli::run("dmp-fit", [&] {
+    using namespace dmptk;
+    FitOptions fit;
+    bool beta_given = false, want_report = false, quiet = false;
+    std::string output = "-";
+    TableFormat format = TableFormat::text;
+    enum { alpha_z = 256, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, loss, loss_scale, max_it, rep, binary };
+    const option longs[] = {
+        {"basis", required_argument, nullptr, 'n'},        {"method", required_argument, nullptr, 'm'},
+        {"alpha-z", required_argument, nullptr, alpha_z},  {"beta-z", required_argument, nullptr, beta_z},
+        {"alpha-x", required_argument, nullptr, alpha_x},  {"width-scale", required_argument, nullptr, width_scale},
+        {"forcing-scale", required_argument, nullptr, forcing_scale}, {"ridge", required_argument, nullptr, ridge},
+        {"window", required_argument, nullptr, window},    {"loss", required_argument, nullptr, loss},
+        {"loss-scale", required_argument, nullptr, loss_scale}, {"max-iterations", required_argument, nullptr, max_it},
+        {"report", no_argument, nullptr, rep},             {"output", required_argument, nullptr, 'o'},
+        {"binary", no_argument, nullptr, binary},          {"quiet", no_argument, nullptr, 'q'},
+        {"help", no_argument, nullptr, 'h'},               {"version", no_argument, nullptr, 'V'},
+        {nullptr, 0, nullptr, 0}};
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, ":n:m:o:qhV", longs, nullptr)) != -1;) {
+      switch (c) {
+        case 'n': fit.basis = cli::parse_int("--basis", optarg, 1, max_basis); break;
+        case 'm': fit.method = static_cast<FitMethod>(cli::parse_choice("--method", optarg, {"lwr", "ls", "ceres"})); break;
+        case alpha_z: fit.constants.alpha_z = cli::parse_positive("--alpha-z", optarg); break;
+        case beta_z: fit.constants.beta_z = cli::parse_positive("--beta-z", optarg); beta_given = true; break;
+        case alpha_x: fit.constants.alpha_x = cli::parse_positive("--alpha-x", optarg); break;
+        case width_scale: fit.constants.width_scale = cli::parse_positive("--width-scale", optarg); break;
+        case forcing_scale:
+          fit.constants.forcing_scale = static_cast<ForcingScale>(cli::parse_choice("--forcing-scale", optarg, {"none", "amplitude"}));
+          break;
+        case ridge:
+          fit.ridge = cli::parse_double("--ridge", optarg);
+          if (fit.ridge < 0) throw_usage("--ridge must not be negative");
+          break;
+        case window: fit.differentiator.half_window = cli::parse_int("--window", optarg, 1, 1000); break;
+        case loss: fit.loss = static_cast<RobustLoss>(cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"})); break;
+        case loss_scale: fit.loss_scale = cli::parse_positive("--loss-scale", optarg); break;
+        case max_it: fit.max_iterations = cli::parse_int("--max-iterations", optarg, 1, 100000); break;
+        case rep: want_report = true; break;
+        case 'o': output = optarg; break;
+        case binary: format = TableFormat::binary; break;
+        case 'q': quiet = true; break;
+        case 'h': std::fputs(help, stdout); return 0;
+        case 'V': cli::print_version(); return 0;
+        default: cli::bad_option(c, argv);
+      }
+    }
+    if (!beta_given) fit.constants.beta_z = fit.constants.alpha_z / 4;
+    if (std::string why = constants_problem(fit.constants, fit.basis); !why.empty()) throw_usage(why);
+    Input in = Input::open(cli::single_input(argc, argv, optind));
+    const std::vector<Table> tables = read_tables(in);
+    Output out = Output::open(output);
+    for (const Table& table : tables) {
+      const Trajectory demo = trajectory_from_table(table);
+      cli::at(table.origin, [&] {
+        const Dmp dmp = fit_dmp(demo, fit);
+        if (want_report && !quiet) report(dmp, demo, table.origin);
+        write_table(out, dmps_to_table({dmp}), format);
+      });
+    }
+    out.commit();
+    return 0;
+  });
+}
