@@ -1,0 +1,135 @@
+#include "dmptk/error.hpp"
+#include "dmptk/fit.hpp"
+#include "dmptk/rng.hpp"
+#include "dmptk/rollout.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace dmptk;
+
+namespace {
+
+double mj(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }
+
+// Minimum-jerk reach with a bump, 2 DOF, starting and ending at rest.
+Trajectory demo(int n = 301, double duration = 1.5, bool derivatives = false) {
+  Trajectory d;
+  d.dofs = {"x", "z"};
+  d.t = Eigen::VectorXd::LinSpaced(n, 0.25, 0.25 + duration);  // need not start at 0
+  d.y.resize(n, 2);
+  d.yd.resize(derivatives ? n : 0, 2);
+  d.ydd.resize(derivatives ? n : 0, 2);
+  for (int i = 0; i < n; ++i) {
+    const double s = (d.t[i] - 0.25) / duration;
+    const double b = 64 * std::pow(s * (1 - s), 3);
+    d.y(i, 0) = 0.1 + 0.4 * mj(s);
+    d.y(i, 1) = -0.2 + 0.1 * mj(s) + 0.1 * b;
+    if (derivatives) {
+      const double m1 = 30 * s * s * std::pow(1 - s, 2), m2 = 60 * s * (1 - s) * (1 - 2 * s);
+      const double b1 = 192 * std::pow(s * (1 - s), 2) * (1 - 2 * s);
+      const double b2 = 384 * s * (1 - s) * std::pow(1 - 2 * s, 2) - 384 * std::pow(s * (1 - s), 2);
+      d.yd(i, 0) = 0.4 * m1 / duration;
+      d.ydd(i, 0) = 0.4 * m2 / (duration * duration);
+      d.yd(i, 1) = (0.1 * m1 + 0.1 * b1) / duration;
+      d.ydd(i, 1) = (0.1 * m2 + 0.1 * b2) / (duration * duration);
+    }
+  }
+  return d;
+}
+
+double worst_relative_rms(const Dmp& m, const Trajectory& truth) {
+  FitReport r = reproduction_error(m, truth);
+  return (r.rms.array() / r.range.array()).maxCoeff();
+}
+
+}  // namespace
+
+TEST(Fit, TauY0AndGoalComeFromTheDemonstration) {
+  Trajectory d = demo();
+  Dmp m = fit_dmp(d, FitOptions{});
+  EXPECT_DOUBLE_EQ(m.tau, 1.5);
+  EXPECT_EQ(m.y0, d.y.row(0).transpose());
+  EXPECT_EQ(m.g, d.y.row(d.samples() - 1).transpose());
+  EXPECT_EQ(m.basis_size(), 25);
+}
+
+TEST(Fit, EveryMethodReproducesASmoothDemonstration) {
+  const Trajectory d = demo();
+  for (auto [method, bound] : {std::pair{FitMethod::lwr, 1e-2}, {FitMethod::ls, 1e-4}, {FitMethod::ceres, 1e-4}}) {
+    FitOptions o;
+    o.method = method;
+    EXPECT_LT(worst_relative_rms(fit_dmp(d, o), d), bound) << to_string(method);
+  }
+}
+
+TEST(Fit, GivenDerivativesAreUsedInsteadOfTheDifferentiator) {
+  const Trajectory with = demo(301, 1.5, true);
+  Trajectory without = with;
+  without.yd.resize(0, 0);
+  without.ydd.resize(0, 0);
+  Trajectory wrong = with;
+  wrong.ydd.setZero();  // a wrong acceleration column must change the fit
+  FitOptions o;
+  const Dmp a = fit_dmp(with, o), b = fit_dmp(without, o), c = fit_dmp(wrong, o);
+  const double differentiator_error = (a.w - b.w).cwiseAbs().maxCoeff();
+  EXPECT_LT(differentiator_error, 0.01 * a.w.cwiseAbs().maxCoeff());
+  EXPECT_GT((a.w - c.w).cwiseAbs().maxCoeff(), 20 * differentiator_error);
+}
+
+TEST(Fit, CeresIsRobustToOutliersWhereLeastSquaresIsNot) {
+  const Trajectory truth = demo();
+  Trajectory noisy = truth;
+  Rng rng(11);
+  for (Eigen::Index i = 0; i < noisy.samples(); ++i)
+    for (int d = 0; d < 2; ++d) noisy.y(i, d) += 0.002 * rng.normal();
+  for (Eigen::Index i = 20; i < noisy.samples() - 1; i += 37) noisy.y(i, 0) += 0.05;  // marker swaps
+  FitOptions ls, robust;
+  robust.method = FitMethod::ceres;
+  const double e_ls = worst_relative_rms(fit_dmp(noisy, ls), truth);
+  const double e_robust = worst_relative_rms(fit_dmp(noisy, robust), truth);
+  EXPECT_LT(e_robust, 0.01);
+  EXPECT_LT(e_robust, 0.3 * e_ls);
+}
+
+TEST(Fit, AmplitudeScalingMakesTheShapeScaleWithTheGoal) {
+  // With f times (g - y0), the system is linear in (g - y0): moving the goal
+  // scales y - y0 by the same factor at every instant.
+  const Trajectory d = demo();
+  FitOptions o;
+  o.constants.forcing_scale = ForcingScale::amplitude;
+  Dmp m = fit_dmp(d, o);
+  EXPECT_LT(worst_relative_rms(m, d), 1e-4);
+  Dmp scaled = m;
+  scaled.g = m.y0 + 2.5 * (m.g - m.y0);
+  Integrator integ;
+  Eigen::MatrixXd a, b;
+  integ.positions_at(m, d.t, a);
+  integ.positions_at(scaled, d.t, b);
+  for (Eigen::Index j = 0; j < a.rows(); ++j)
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(b(j, k) - m.y0[k], 2.5 * (a(j, k) - m.y0[k]), 1e-12);
+}
+
+TEST(Fit, NumericMetadataBecomesTaskParameters) {
+  Trajectory d = demo();
+  d.metadata = {{"release", "0.62"}, {"source", "optotrak"}, {"sample_dt", "9"}};
+  Dmp m = fit_dmp(d, FitOptions{});
+  ASSERT_EQ(m.parameters.size(), 1u);
+  EXPECT_EQ(m.parameters[0].first, "release");
+  EXPECT_EQ(m.parameters[0].second, 0.62);
+}
+
+TEST(Fit, RefusesWhatCannotBeFitted) {
+  Trajectory d = demo(20);
+  FitOptions o;
+  o.basis = 25;
+  EXPECT_THROW(fit_dmp(d, o), Error);
+  Trajectory flat = demo();
+  flat.y.col(1).setConstant(0.3);
+  flat.y(5, 1) = 0.4;  // moves but ends where it starts
+  FitOptions amp;
+  amp.constants.forcing_scale = ForcingScale::amplitude;
+  EXPECT_THROW(fit_dmp(flat, amp), Error);
+  EXPECT_NO_THROW(fit_dmp(flat, FitOptions{}));
+}
