@@ -22,6 +22,7 @@ FILE or standard input, and write one dmp table (one row) per demonstration.
       --forcing-scale F    none (default, as in the paper) or amplitude: f times (g-y0)
       --ridge R            relative ridge of the least-squares fits (default 1e-9)
       --window K           differentiator half-window in samples (default 3)
+      --rest-tail F        fit F*tau of rest at g after the demonstration (default 0.5)
       --loss L             ceres loss: huber (default), cauchy or none
       --loss-scale S       ceres loss scale in position units (default: from the data)
       --max-iterations N   ceres iterations at most (default 100)
@@ -56,13 +57,13 @@ int main(int argc, char** argv) {
     bool beta_given = false, want_report = false, quiet = false;
     std::string output = "-";
     TableFormat format = TableFormat::text;
-    enum { alpha_z = 256, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, loss, loss_scale, max_it, rep, binary };
+    enum { alpha_z = 256, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, rest_tail, loss, loss_scale, max_it, rep, binary };
     const option longs[] = {
         {"basis", required_argument, nullptr, 'n'},        {"method", required_argument, nullptr, 'm'},
         {"alpha-z", required_argument, nullptr, alpha_z},  {"beta-z", required_argument, nullptr, beta_z},
         {"alpha-x", required_argument, nullptr, alpha_x},  {"width-scale", required_argument, nullptr, width_scale},
         {"forcing-scale", required_argument, nullptr, forcing_scale}, {"ridge", required_argument, nullptr, ridge},
-        {"window", required_argument, nullptr, window},    {"loss", required_argument, nullptr, loss},
+        {"window", required_argument, nullptr, window},    {"rest-tail", required_argument, nullptr, rest_tail},    {"loss", required_argument, nullptr, loss},
         {"loss-scale", required_argument, nullptr, loss_scale}, {"max-iterations", required_argument, nullptr, max_it},
         {"report", no_argument, nullptr, rep},             {"output", required_argument, nullptr, 'o'},
         {"binary", no_argument, nullptr, binary},          {"quiet", no_argument, nullptr, 'q'},
@@ -85,6 +86,10 @@ int main(int argc, char** argv) {
           if (fit.ridge < 0) throw_usage("--ridge must not be negative");
           break;
         case window: fit.differentiator.half_window = cli::parse_int("--window", optarg, 1, 1000); break;
+        case rest_tail:
+          fit.rest_tail = cli::parse_double("--rest-tail", optarg);
+          if (fit.rest_tail < 0 || fit.rest_tail > 10) throw_usage("--rest-tail must be from 0 to 10");
+          break;
         case loss: fit.loss = static_cast<RobustLoss>(cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"})); break;
         case loss_scale: fit.loss_scale = cli::parse_positive("--loss-scale", optarg); break;
         case max_it: fit.max_iterations = cli::parse_int("--max-iterations", optarg, 1, 100000); break;

@@ -124,11 +124,14 @@ Eigen::MatrixXd solve_ridge(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, 
   return ata.ldlt().solve(a.transpose() * b);
 }
 
-void fit_trajectory_space(const Trajectory& demo, const FitOptions& options, Dmp& dmp, const Eigen::VectorXd& amplitude) {
+// Samples from `measured` on are the rest tail, where the target is the goal itself: y(t) - g = 0.
+void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const FitOptions& options, Dmp& dmp,
+                          const Eigen::VectorXd& amplitude) {
   quiet_ceres();
   const int n = dmp.basis_size();
   const int size = n + 2;
-  const Eigen::MatrixXd s = sensitivities(demo, dmp.constants, n, dmp.tau);
+  Eigen::MatrixXd s = sensitivities(demo, dmp.constants, n, dmp.tau);
+  s.col(1).tail(demo.samples() - measured).array() -= 1.0;
   // Row-major copy so that each residual sees its contiguous row.
   const RowMatrix rows = s;
   Eigen::MatrixXd sts = s.rightCols(n).transpose() * s.rightCols(n);
@@ -138,7 +141,8 @@ void fit_trajectory_space(const Trajectory& demo, const FitOptions& options, Dmp
     p[0] = dmp.y0[d];
     p[1] = dmp.g[d];
     p.tail(n) = dmp.w.col(d) * amplitude[d];
-    const Eigen::VectorXd target = demo.y.col(d);
+    Eigen::VectorXd target = demo.y.col(d);
+    target.tail(demo.samples() - measured).setZero();
     const Eigen::VectorXd residual = s * p - target;
     double scale = options.loss_scale;
     if (scale < 0) {
@@ -184,17 +188,37 @@ bool reserved_parameter(const std::string& key) {
 }  // namespace
 
 void forcing_targets(const Trajectory& demo, const DmpConstants& c, double tau, const Eigen::VectorXd& g,
-                     const DifferentiatorOptions& differentiator, Eigen::VectorXd& x, Eigen::MatrixXd& targets) {
-  Eigen::MatrixXd yd = demo.yd, ydd = demo.ydd;
-  if (yd.size() == 0 || ydd.size() == 0) {
-    Eigen::MatrixXd vel, acc;
-    differentiate(demo.t, demo.y, differentiator, vel, acc);
-    if (yd.size() == 0) yd = vel;
-    if (ydd.size() == 0) ydd = acc;
-  }
+                     Eigen::VectorXd& x, Eigen::MatrixXd& targets) {
   x = (-(c.alpha_x / tau) * (demo.t.array() - demo.t[0])).exp();
   // Equation (1) with z = tau y' solved for f.
-  targets = tau * tau * ydd.array() - c.alpha_z * (c.beta_z * (g.transpose().replicate(demo.samples(), 1) - demo.y).array() - tau * yd.array());
+  targets = tau * tau * demo.ydd.array() -
+            c.alpha_z * (c.beta_z * (g.transpose().replicate(demo.samples(), 1) - demo.y).array() - tau * demo.yd.array());
+}
+
+Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator, double tail) {
+  Trajectory out = demo;
+  if (out.yd.size() == 0 || out.ydd.size() == 0) {
+    Eigen::MatrixXd vel, acc;
+    differentiate(demo.t, demo.y, differentiator, vel, acc);
+    if (out.yd.size() == 0) out.yd = vel;
+    if (out.ydd.size() == 0) out.ydd = acc;
+  }
+  const Eigen::Index n = demo.samples();
+  const double duration = demo.t[n - 1] - demo.t[0];
+  const double dt = duration / static_cast<double>(n - 1);
+  const auto extra = static_cast<Eigen::Index>(std::floor(tail * duration / dt + 1e-9));
+  if (extra <= 0) return out;
+  const auto grow = [&](Eigen::MatrixXd& m, const Eigen::RowVectorXd& rest) {
+    m.conservativeResize(n + extra, Eigen::NoChange);
+    m.bottomRows(extra).rowwise() = rest;
+  };
+  out.t.conservativeResize(n + extra);
+  for (Eigen::Index i = n; i < n + extra; ++i) out.t[i] = demo.t[n - 1] + static_cast<double>(i - n + 1) * dt;
+  const Eigen::RowVectorXd zero = Eigen::RowVectorXd::Zero(demo.y.cols());
+  grow(out.y, demo.y.row(n - 1));
+  grow(out.yd, zero);
+  grow(out.ydd, zero);
+  return out;
 }
 
 Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
@@ -222,16 +246,19 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
                            "' ends where it starts");
   }
 
+  if (!(options.rest_tail >= 0 && options.rest_tail <= 10)) throw_usage("the rest tail must be from 0 to 10 (times tau)");
+  const Trajectory extended = with_rest_tail(demo, options.differentiator, options.rest_tail);
+  const Eigen::Index rows = extended.samples();
   Eigen::VectorXd x;
   Eigen::MatrixXd targets;
-  forcing_targets(demo, options.constants, dmp.tau, dmp.g, options.differentiator, x, targets);
+  forcing_targets(extended, options.constants, dmp.tau, dmp.g, x, targets);
   const Basis basis(n, options.constants);
   Eigen::MatrixXd v(n, dofs);  // amplitude * w
   if (options.method == FitMethod::lwr) {
     Eigen::VectorXd psi(n);
     Eigen::MatrixXd numerator = Eigen::MatrixXd::Zero(n, dofs);
     Eigen::VectorXd denominator = Eigen::VectorXd::Zero(n);
-    for (Eigen::Index j = 0; j < samples; ++j) {
+    for (Eigen::Index j = 0; j < rows; ++j) {
       basis.activations(x[j], psi);
       numerator.noalias() += (psi * x[j]) * targets.row(j);
       denominator += psi * (x[j] * x[j]);
@@ -242,9 +269,9 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
       v.row(k) = numerator.row(k) / denominator[k];
     }
   } else {
-    Eigen::MatrixXd design(samples, n);
+    Eigen::MatrixXd design(rows, n);
     Eigen::VectorXd phi(n), dphi(n), scratch(n);
-    for (Eigen::Index j = 0; j < samples; ++j) {
+    for (Eigen::Index j = 0; j < rows; ++j) {
       basis.normalised(x[j], phi, dphi, scratch);
       design.row(j) = (phi * x[j]).transpose();
     }
@@ -252,7 +279,7 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
   }
   dmp.w = v * amplitude.cwiseInverse().asDiagonal();
   if (!dmp.w.allFinite()) throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");
-  if (options.method == FitMethod::ceres) fit_trajectory_space(demo, options, dmp, amplitude);
+  if (options.method == FitMethod::ceres) fit_trajectory_space(extended, samples, options, dmp, amplitude);
 
   for (const auto& [key, value] : demo.metadata) {
     if (reserved_parameter(key)) continue;

@@ -3,7 +3,10 @@
 // tau is the demonstration's duration, y0 and g its first and last samples.
 // The forcing-term targets follow from equation (1) with z = tau y':
 //   f_target = tau^2 y'' - alpha_z (beta_z (g - y) - tau y')
-// with y', y'' from the table or from the smoothing differentiator.
+// with y', y'' from the table or from the smoothing differentiator. A rest tail
+// of rest_tail * tau (y = g, y' = y'' = 0) is appended to the demonstration, so
+// that the forcing term learns to vanish after tau and the DMP stays at g
+// instead of extrapolating the last weights.
 //   lwr:   locally weighted regression per basis (Schaal and Atkeson):
 //          w_k = sum Psi_k x f / sum Psi_k x^2.
 //   ls:    global least squares on the normalised basis of eq. (4), with a ridge
@@ -35,6 +38,7 @@ struct FitOptions {
   RobustLoss loss = RobustLoss::huber;
   double loss_scale = -1;  // in position units; < 0: 1.345 (Huber) or 2.385 (Cauchy) robust sigmas
   int max_iterations = 100;
+  double rest_tail = 0.5;  // fraction of tau; 0: none
 };
 
 // How well the fitted DMP, integrated at the demonstration's times, reproduces it.
@@ -52,8 +56,12 @@ const char* to_string(RobustLoss loss);
 Dmp fit_dmp(const Trajectory& demo, const FitOptions& options);
 FitReport reproduction_error(const Dmp& dmp, const Trajectory& demo);
 
-// Phase x_j (eq. 3) and forcing-term targets (samples x DOF) of a demonstration.
+// Phase x_j (eq. 3) and forcing-term targets (samples x DOF) of a demonstration
+// whose yd and ydd are filled.
 void forcing_targets(const Trajectory& demo, const DmpConstants& constants, double tau, const Eigen::VectorXd& g,
-                     const DifferentiatorOptions& differentiator, Eigen::VectorXd& x, Eigen::MatrixXd& targets);
+                     Eigen::VectorXd& x, Eigen::MatrixXd& targets);
+// The demonstration with yd, ydd filled (given, or by the differentiator) and
+// `tail` seconds of rest at its last position appended at its mean sample interval.
+Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator, double tail);
 
 }  // namespace dmptk

@@ -1,0 +1,8 @@
+# End-to-end checks of the tools as a user runs them, on the shipped data.
+foreach(name demos scaling goal determinism)
+  add_test(NAME pipeline.${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh)
+  set_tests_properties(pipeline.${name} PROPERTIES ENVIRONMENT "${DMPTK_TEST_ENV}")
+endforeach()
+add_test(NAME pipeline.regenerate-demos
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regenerate-demos.sh $<TARGET_FILE:dmptk-make-demos>)
+set_tests_properties(pipeline.regenerate-demos PROPERTIES ENVIRONMENT "${DMPTK_TEST_ENV}")
