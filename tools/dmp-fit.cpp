@@ -6,6 +6,7 @@
 #include <getopt.h>
 
 #include <cstdio>
+#include <optional>
 
 namespace {
 
@@ -27,6 +28,8 @@ FILE or standard input, and write one dmp table (one row) per demonstration.
       --loss-scale S       ceres loss scale in position units (default: from the data)
       --max-iterations N   ceres iterations at most (default 100)
       --report             print the reproduction error per DOF on stderr
+      --report-against REF measure that error against trajectory REF (e.g. the
+                           noise-free truth of a noisy demonstration); implies --report
   -o, --output FILE        write to FILE (atomically) instead of standard output
       --binary             write binary tables
   -q, --quiet              no report, even with --report
@@ -38,9 +41,9 @@ Velocity (yd.<dof>) and acceleration (ydd.<dof>) columns are used when present.
 See dmp-fit(1) and dmptk-table(5).
 )";
 
-void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::string& origin) {
+void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::string& origin, const char* against) {
   const dmptk::FitReport r = dmptk::reproduction_error(dmp, demo);
-  std::fprintf(stderr, "dmp-fit: %s: reproduction error (%s, %d basis)\n", origin.c_str(),
+  std::fprintf(stderr, "dmp-fit: %s: reproduction error%s%s (%s, %d basis)\n", origin.c_str(), *against ? " against " : "", against,
                dmp.extra_metadata.front().second.c_str(), dmp.basis_size());
   std::fprintf(stderr, "  %-12s %12s %12s %12s %10s\n", "dof", "range", "rms", "max", "rms/range");
   for (int d = 0; d < dmp.dof_count(); ++d)
@@ -55,9 +58,9 @@ int main(int argc, char** argv) {
     using namespace dmptk;
     FitOptions fit;
     bool beta_given = false, want_report = false, quiet = false;
-    std::string output = "-";
+    std::string output = "-", reference_file;
     TableFormat format = TableFormat::text;
-    enum { alpha_z = 256, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, rest_tail, loss, loss_scale, max_it, rep, binary };
+    enum { alpha_z = 256, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, rest_tail, loss, loss_scale, max_it, rep, against, binary };
     const option longs[] = {
         {"basis", required_argument, nullptr, 'n'},        {"method", required_argument, nullptr, 'm'},
         {"alpha-z", required_argument, nullptr, alpha_z},  {"beta-z", required_argument, nullptr, beta_z},
@@ -65,7 +68,7 @@ int main(int argc, char** argv) {
         {"forcing-scale", required_argument, nullptr, forcing_scale}, {"ridge", required_argument, nullptr, ridge},
         {"window", required_argument, nullptr, window},    {"rest-tail", required_argument, nullptr, rest_tail},    {"loss", required_argument, nullptr, loss},
         {"loss-scale", required_argument, nullptr, loss_scale}, {"max-iterations", required_argument, nullptr, max_it},
-        {"report", no_argument, nullptr, rep},             {"output", required_argument, nullptr, 'o'},
+        {"report", no_argument, nullptr, rep},             {"report-against", required_argument, nullptr, against},             {"output", required_argument, nullptr, 'o'},
         {"binary", no_argument, nullptr, binary},          {"quiet", no_argument, nullptr, 'q'},
         {"help", no_argument, nullptr, 'h'},               {"version", no_argument, nullptr, 'V'},
         {nullptr, 0, nullptr, 0}};
@@ -94,6 +97,10 @@ int main(int argc, char** argv) {
         case loss_scale: fit.loss_scale = cli::parse_positive("--loss-scale", optarg); break;
         case max_it: fit.max_iterations = cli::parse_int("--max-iterations", optarg, 1, 100000); break;
         case rep: want_report = true; break;
+        case against:
+          reference_file = optarg;
+          want_report = true;
+          break;
         case 'o': output = optarg; break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
@@ -106,12 +113,19 @@ int main(int argc, char** argv) {
     if (std::string why = constants_problem(fit.constants, fit.basis); !why.empty()) throw_usage(why);
     Input in = Input::open(cli::single_input(argc, argv, optind));
     const std::vector<Table> tables = read_tables(in);
+    std::optional<Trajectory> reference;
+    if (!reference_file.empty()) {
+      Input ref = Input::open(reference_file);
+      reference = trajectory_from_table(read_one_table(ref));
+    }
     Output out = Output::open(output);
     for (const Table& table : tables) {
       const Trajectory demo = trajectory_from_table(table);
+      if (reference && (reference->dofs != demo.dofs))
+        throw_data(reference_file, "the reference trajectory has other DOFs than " + table.origin);
       cli::at(table.origin, [&] {
         const Dmp dmp = fit_dmp(demo, fit);
-        if (want_report && !quiet) report(dmp, demo, table.origin);
+        if (want_report && !quiet) report(dmp, reference ? *reference : demo, table.origin, reference_file.c_str());
         write_table(out, dmps_to_table({dmp}), format);
       });
     }
