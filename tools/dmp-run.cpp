@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
     for (const Table& table : tables) {
       std::vector<Dmp> dmps = dmps_from_table(table);
       const double sample_dt = table.meta_number("sample_dt").value_or(0.002);
+      if (!(sample_dt > 0)) throw_data(table.origin, "metadata sample_dt must be positive");
       for (Dmp& dmp : dmps) {
         if (tau > 0) dmp.tau = tau;
         apply(goals, dmp, dmp.g, "--goal");

@@ -45,8 +45,16 @@ int run(const char* name, const std::function<int()>& body) {
 }
 
 void bad_option(int code, char** argv) {
+  // A long option is named as typed; a short one by its letter.
   const char* arg = argv[optind - 1];
-  std::string shown = optopt != 0 ? std::string("-") + static_cast<char>(optopt) : std::string(arg ? arg : "?");
+  std::string typed = arg ? arg : "";
+  std::string shown;
+  if (typed.starts_with("--"))
+    shown = typed.substr(0, typed.find('='));
+  else if (optopt > 0 && optopt < 128)
+    shown = std::string("-") + static_cast<char>(optopt);
+  else
+    shown = typed;
   if (code == ':') throw_usage("option '" + shown + "' needs a value");
   throw_usage("unknown option '" + shown + "'");
 }

@@ -159,6 +159,8 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
     for (Eigen::Index j = 0; j < rows.rows(); ++j)
       problem.AddResidualBlock(new SampleResidual(rows.row(j).data(), size, target[j]), loss.get(), p.data());
     if (lambda > 0) problem.AddResidualBlock(new RidgeResidual(size, std::sqrt(lambda)), nullptr, p.data());
+    // Without a rest tail nothing separates g from the last weights: keep g at the last sample.
+    if (measured == demo.samples()) problem.SetManifold(p.data(), new ceres::SubsetManifold(size, {1}));
     ceres::Solver::Options solver;
     solver.linear_solver_type = ceres::DENSE_QR;
     solver.max_num_iterations = options.max_iterations;
@@ -173,7 +175,11 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
       throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] + "' failed: " + summary.message);
     dmp.y0[d] = p[0];
     dmp.g[d] = p[1];
-    dmp.w.col(d) = p.tail(n) / amplitude[d];
+    // The fit is linear in v = amplitude * w; with amplitude scaling, w follows the refined g - y0.
+    const double divisor = dmp.constants.forcing_scale == ForcingScale::amplitude ? p[1] - p[0] : amplitude[d];
+    if (divisor == 0)
+      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] + "' moved g onto y0; use --forcing-scale none");
+    dmp.w.col(d) = p.tail(n) / divisor;
   }
 }
 

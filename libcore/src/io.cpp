@@ -182,7 +182,10 @@ Output Output::open(const std::string& path) {
   name.push_back('\0');
   int fd = ::mkstemp(name.data());
   if (fd < 0) throw_data(path, "cannot create a temporary file beside it: " + errno_text());
-  ::fchmod(fd, 0644);
+  // mkstemp makes the file 0600; give it the mode a plain open would (0666 less umask).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   return Output(fd, path, std::string(name.data()), path, false);
 }
 

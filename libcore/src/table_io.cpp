@@ -110,7 +110,7 @@ Table read_text_table(Input& in) {
       if (q == end && j + 1 < ncols) wrong_field_count(in, line, ncols);
       const char* a = p;
       while (a < q && (*a == ' ' || *a == '\t')) ++a;
-      if (a < q && *a == '+') ++a;
+      if (a < q && *a == '+' && a + 1 < q && a[1] != '-' && a[1] != '+') ++a;
       double v = 0;
       auto [ptr, ec] = std::from_chars(a, q, v);
       while (ptr < q && (*ptr == ' ' || *ptr == '\t')) ++ptr;
@@ -200,7 +200,10 @@ Table read_binary_table(Input& in) {
   }
   std::uint32_t nnotes = r.u32("notes count");
   if (nnotes > 100000) throw_data(r.where(), "implausible notes count");
-  for (std::uint32_t i = 0; i < nnotes; ++i) table.notes.push_back(r.text("notes"));
+  for (std::uint32_t i = 0; i < nnotes; ++i) {
+    table.notes.push_back(r.text("notes"));
+    if (table.notes.back().find('\n') != std::string::npos) throw_data(r.where(), "newline in a note");
+  }
   std::uint32_t ncols = r.u32("column count");
   if (ncols == 0 || ncols > 1000000) throw_data(r.where(), "implausible column count " + std::to_string(ncols));
   for (std::uint32_t i = 0; i < ncols; ++i) table.columns.push_back(r.text("column names"));
@@ -250,6 +253,8 @@ void check_writable(const Table& table) {
     if (!valid_name(k)) throw_data(table.origin, "cannot write illegal metadata key '" + k + "'");
     if (v.find('\n') != std::string::npos) throw_data(table.origin, "cannot write a newline in metadata " + k);
   }
+  for (const auto& n : table.notes)
+    if (n.find('\n') != std::string::npos) throw_data(table.origin, "cannot write a newline in a note");
   if (static_cast<std::size_t>(table.cols()) != table.columns.size())
     throw_data(table.origin, "internal: table has " + std::to_string(table.cols()) + " data columns and " +
                                  std::to_string(table.columns.size()) + " names");
