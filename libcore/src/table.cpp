@@ -73,8 +73,10 @@ std::optional<double> parse_number(std::string_view text, std::string* why) {
   if (s.empty()) return fail("empty field where a number is expected");
   const char* first = s.data();
   const char* last = s.data() + s.size();
-  if (*first == '+') ++first;
-  if (first != last && (*first == '+' || *first == '-')) return fail("'" + std::string(s.substr(0, 40)) + "' is not a number");
+  if (*first == '+') {
+    ++first;
+    if (first != last && (*first == '+' || *first == '-')) return fail("'" + std::string(s.substr(0, 40)) + "' is not a number");
+  }
   double value = 0;
   auto [ptr, ec] = std::from_chars(first, last, value);
   std::string shown = "'" + std::string(s.substr(0, 40)) + (s.size() > 40 ? "...'" : "'");

@@ -133,3 +133,32 @@ TEST(Fit, RefusesWhatCannotBeFitted) {
   EXPECT_THROW(fit_dmp(flat, amp), Error);
   EXPECT_NO_THROW(fit_dmp(flat, FitOptions{}));
 }
+
+TEST(Fit, CeresWithAmplitudeScalingWritesTheDmpItFitted) {
+  // The trajectory-space model is linear in (g - y0) w: with or without amplitude
+  // scaling the same positions must come out.
+  const Trajectory truth = demo();
+  Trajectory noisy = truth;
+  Rng rng(3);
+  for (Eigen::Index i = 0; i < noisy.samples(); ++i)
+    for (int d = 0; d < 2; ++d) noisy.y(i, d) += 0.003 * rng.normal();
+  FitOptions plain, scaled;
+  plain.method = scaled.method = FitMethod::ceres;
+  scaled.constants.forcing_scale = ForcingScale::amplitude;
+  Integrator integ;
+  Eigen::MatrixXd a, b;
+  integ.positions_at(fit_dmp(noisy, plain), truth.t, a);
+  integ.positions_at(fit_dmp(noisy, scaled), truth.t, b);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(Fit, CeresWithoutRestTailHoldsTheGoalAtTheLastSample) {
+  Trajectory noisy = demo();
+  Rng rng(4);
+  for (Eigen::Index i = 0; i < noisy.samples(); ++i) noisy.y(i, 1) += 0.005 * rng.normal();
+  FitOptions o;
+  o.method = FitMethod::ceres;
+  o.rest_tail = 0;
+  const Dmp m = fit_dmp(noisy, o);
+  EXPECT_EQ(m.g, noisy.y.row(noisy.samples() - 1).transpose());
+}

@@ -127,6 +127,8 @@ TEST(Table, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("t,x\n0,inf\n"), "in:2: column 'x': infinity is not allowed");
   EXPECT_EQ(error_of("t,x\n0,1e400\n"), "in:2: column 'x': '1e400' is out of the range of a double");
   EXPECT_EQ(error_of("t,x\n0,abc\n"), "in:2: column 'x': 'abc' is not a number");
+  EXPECT_EQ(error_of("t,x\n0,+-1\n"), "in:2: column 'x': '+-1' is not a number");
+  EXPECT_EQ(error_of("t,x\n0,++1\n"), "in:2: column 'x': '++1' is not a number");
   EXPECT_EQ(error_of("t,x\n0,\n"), "in:2: column 'x': empty field where a number is expected");
   EXPECT_EQ(error_of("t,x\n0\n"), "in:2: row has 1 fields, header has 2");
   EXPECT_EQ(error_of("t,x\n0,1,2\n"), "in:2: row has 3 fields, header has 2");
