@@ -101,12 +101,12 @@ int main(int argc, char** argv) {
           reference_file = optarg;
           want_report = true;
           break;
-        case 'o': output = optarg; break;
+        case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
         case 'h': std::fputs(help, stdout); return 0;
         case 'V': cli::print_version(); return 0;
-        default: cli::bad_option(c, argv);
+        default: cli::bad_option(c, argv, longs);
       }
     }
     if (!beta_given) fit.constants.beta_z = fit.constants.alpha_z / 4;

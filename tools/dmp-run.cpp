@@ -79,12 +79,12 @@ int main(int argc, char** argv) {
         case 's': for (auto& a : cli::parse_assignments("--start", optarg)) starts.push_back(a); break;
         case velocity: roll.velocities = true; break;
         case acceleration: roll.accelerations = true; break;
-        case 'o': output = optarg; break;
+        case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': break;
         case 'h': std::fputs(help, stdout); return 0;
         case 'V': cli::print_version(); return 0;
-        default: cli::bad_option(c, argv);
+        default: cli::bad_option(c, argv, longs);
       }
     }
     Input in = Input::open(cli::single_input(argc, argv, optind));
@@ -100,10 +100,15 @@ int main(int argc, char** argv) {
         if (tau > 0) dmp.tau = tau;
         apply(goals, dmp, dmp.g, "--goal");
         apply(starts, dmp, dmp.y0, "--start");
-        cli::at(table.origin, [&] { dmp.check(""); });
         roll.dt = dt > 0 ? dt : sample_dt;
         roll.duration = duration_taus > 0 ? duration_taus * dmp.tau : duration;
-        integrator.roll_out(dmp, roll, trajectory);
+        // Too many samples is the options' fault when they set the time grid, else the row's.
+        if ((dt > 0 || duration > 0) && (roll.duration < 0 ? dmp.tau : roll.duration) / roll.dt > 1e8)
+          throw_usage("--dt and --duration would give more than 1e8 samples");
+        cli::at(table.origin + " (row " + std::to_string(&dmp - dmps.data() + 1) + ")", [&] {
+          dmp.check("");
+          integrator.roll_out(dmp, roll, trajectory);
+        });
         write_table(out, trajectory_to_table(trajectory), format);
       }
     }

@@ -44,7 +44,7 @@ int run(const char* name, const std::function<int()>& body) {
   return 1;
 }
 
-void bad_option(int code, char** argv) {
+void bad_option(int code, char** argv, const option* longs) {
   // A long option is named as typed; a short one by its letter.
   const char* arg = argv[optind - 1];
   std::string typed = arg ? arg : "";
@@ -56,7 +56,30 @@ void bad_option(int code, char** argv) {
   else
     shown = typed;
   if (code == ':') throw_usage("option '" + shown + "' needs a value");
+  if (shown.starts_with("--")) {
+    const std::string name = shown.substr(2);
+    std::vector<std::string> matches;
+    for (const option* o = longs; o && o->name; ++o) {
+      if (name == o->name) {
+        if (o->has_arg == no_argument && typed.find('=') != std::string::npos)
+          throw_usage("option '" + shown + "' takes no value");
+        matches = {o->name};
+        break;
+      }
+      if (std::string_view(o->name).starts_with(name)) matches.push_back(o->name);
+    }
+    if (matches.size() > 1) {
+      std::string list;
+      for (const auto& m : matches) list += (list.empty() ? "--" : ", --") + m;
+      throw_usage("option '" + shown + "' is ambiguous (" + list + ")");
+    }
+  }
   throw_usage("unknown option '" + shown + "'");
+}
+
+std::string output_path(const char* text) {
+  if (text == nullptr || *text == '\0') throw_usage("-o needs a file name");
+  return text;
 }
 
 void print_version() { std::printf("%s (dmptk) %s\n", tool_name().c_str(), DMPTK_VERSION); }

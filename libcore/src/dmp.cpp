@@ -14,7 +14,9 @@ std::string constants_problem(const DmpConstants& c, int basis) {
   if (!positive(c.beta_z)) return "beta_z must be a positive number";
   if (!positive(c.alpha_x)) return "alpha_x must be a positive number";
   if (!positive(c.width_scale)) return "width_scale must be a positive number";
-  if (c.alpha_z > 1e4 || c.beta_z > 1e4 || c.alpha_x > 1e3) return "constants above 1e4 (alpha_x above 1e3) are not usable";
+  if (c.alpha_z > 1e4 || c.beta_z > 1e4) return "alpha_z and beta_z above 1e4 are not usable";
+  if (c.alpha_x < 1e-3 || c.alpha_x > 1e3) return "alpha_x must be from 1e-3 to 1e3";
+  if (c.width_scale < 1e-6 || c.width_scale > 1e6) return "width_scale must be from 1e-6 to 1e6";
   if (basis < 1 || basis > max_basis)
     return "the number of basis functions must be between 1 and " + std::to_string(max_basis);
   return "";

@@ -238,6 +238,8 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
   dmp.constants = options.constants;
   dmp.dofs = demo.dofs;
   dmp.tau = demo.t[samples - 1] - demo.t[0];
+  if (!(std::isfinite(dmp.tau) && dmp.tau > 0 && std::isfinite(dmp.tau / static_cast<double>(samples - 1))))
+    throw_data("", "the demonstration's duration is not a finite positive number of seconds");
   dmp.y0 = demo.y.row(0).transpose();
   dmp.g = demo.y.row(samples - 1).transpose();
   const int n = options.basis;

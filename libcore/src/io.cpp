@@ -25,6 +25,7 @@ Input::Input(int fd, bool owns, std::string name) : fd_(fd), owns_(owns), name_(
 
 Input Input::open(const std::string& path) {
   if (path == "-") return from_fd(0, "<stdin>");
+  if (path.empty()) throw_usage("an input FILE name is empty");
   int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw_data(path, "cannot open: " + errno_text());
   if (std::filesystem::is_directory(path)) {

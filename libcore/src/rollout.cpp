@@ -72,13 +72,17 @@ void Integrator::roll_out(const Dmp& dmp, const RollOutOptions& options, Traject
   if (!(options.dt > 0) || !std::isfinite(options.dt)) throw_usage("dt must be a positive number");
   const double duration = options.duration < 0 ? dmp.tau : options.duration;
   const double steps_real = std::floor(duration / options.dt + 1e-9);
-  if (!(steps_real <= 1e8)) throw_usage("duration / dt gives more than 1e8 samples");
+  if (!(steps_real <= 1e8))
+    throw_data("", "a duration of " + format_number(duration) + " s at dt = " + format_number(options.dt) +
+                       " s would give more than 1e8 samples");
   const auto steps = static_cast<Eigen::Index>(steps_real);
   out.t.resize(steps + 1);
   for (Eigen::Index j = 0; j <= steps; ++j) out.t[j] = static_cast<double>(j) * options.dt;
   if (!options.velocities) out.yd.resize(0, 0);
   if (!options.accelerations) out.ydd.resize(0, 0);
   integrate(dmp, out.t, out.y, options.velocities ? &out.yd : nullptr, options.accelerations ? &out.ydd : nullptr);
+  if (!out.y.allFinite() || !out.yd.allFinite() || !out.ydd.allFinite())
+    throw_data("", "the integration overflowed (parameters too large to give finite positions)");
   out.dofs = dmp.dofs;
   out.metadata.clear();
   for (const auto& [name, value] : dmp.parameters) out.metadata.emplace_back(name, format_number(value));

@@ -62,6 +62,25 @@ bool valid_name(std::string_view name) {
   return true;
 }
 
+namespace {
+// The text as it can be shown on one line: control bytes and non-ASCII as \xHH, at most 40 bytes.
+std::string printable(std::string_view s) {
+  static const char hex[] = "0123456789abcdef";
+  std::string out = "'";
+  for (std::size_t i = 0; i < s.size() && i < 40; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out + (s.size() > 40 ? "...'" : "'");
+}
+}  // namespace
+
 std::optional<double> parse_number(std::string_view text, std::string* why) {
   auto fail = [&](std::string reason) -> std::optional<double> {
     if (why) *why = std::move(reason);
@@ -75,11 +94,11 @@ std::optional<double> parse_number(std::string_view text, std::string* why) {
   const char* last = s.data() + s.size();
   if (*first == '+') {
     ++first;
-    if (first != last && (*first == '+' || *first == '-')) return fail("'" + std::string(s.substr(0, 40)) + "' is not a number");
+    if (first != last && (*first == '+' || *first == '-')) return fail(printable(s) + " is not a number");
   }
   double value = 0;
   auto [ptr, ec] = std::from_chars(first, last, value);
-  std::string shown = "'" + std::string(s.substr(0, 40)) + (s.size() > 40 ? "...'" : "'");
+  const std::string shown = printable(s);
   if (ec == std::errc::result_out_of_range) return fail(shown + " is out of the range of a double");
   if (ec != std::errc() || ptr != last) return fail(shown + " is not a number");
   if (std::isnan(value)) return fail("NaN is not allowed");

@@ -68,7 +68,8 @@ std::vector<std::string> split_header(std::string_view line) {
 [[noreturn]] void wrong_field_count(const Input& in, std::string_view line, std::size_t expected) {
   std::size_t fields = 1;
   for (char c : line) fields += (c == ',');
-  throw_data(in.location(), "row has " + std::to_string(fields) + " fields, header has " + std::to_string(expected));
+  throw_data(in.location(), "row has " + std::to_string(fields) + (fields == 1 ? " field" : " fields") + ", header has " +
+                                std::to_string(expected));
 }
 
 Table read_text_table(Input& in) {

@@ -130,7 +130,7 @@ TEST(Table, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("t,x\n0,+-1\n"), "in:2: column 'x': '+-1' is not a number");
   EXPECT_EQ(error_of("t,x\n0,++1\n"), "in:2: column 'x': '++1' is not a number");
   EXPECT_EQ(error_of("t,x\n0,\n"), "in:2: column 'x': empty field where a number is expected");
-  EXPECT_EQ(error_of("t,x\n0\n"), "in:2: row has 1 fields, header has 2");
+  EXPECT_EQ(error_of("t,x\n0\n"), "in:2: row has 1 field, header has 2");
   EXPECT_EQ(error_of("t,x\n0,1,2\n"), "in:2: row has 3 fields, header has 2");
   EXPECT_EQ(error_of("t,t\n0,1\n"), "in:1: duplicate column name 't'");
   EXPECT_EQ(error_of("t,2x\n0,1\n"), "in:1: illegal column name '2x' (names are [A-Za-z_][A-Za-z0-9_.]*)");

@@ -4,6 +4,8 @@
 
 #include "dmptk/error.hpp"
 
+#include <getopt.h>
+
 #include <functional>
 #include <string>
 #include <string_view>
@@ -19,9 +21,12 @@ const std::string& tool_name();
 // "name: where: message" (usage errors add "(try 'name --help')") and returns 1 or 2.
 int run(const char* name, const std::function<int()>& body);
 
-// getopt_long's answer for an unknown option or a missing argument, as a usage error.
-// Call with the value getopt_long returned ('?' or ':') and argv.
-[[noreturn]] void bad_option(int code, char** argv);
+// getopt_long's answer for an unknown, ambiguous or misused option, as a usage error.
+// Call with the value getopt_long returned ('?' or ':'), argv and the long options.
+[[noreturn]] void bad_option(int code, char** argv, const option* longs);
+
+// The value of -o: a file name, not empty.
+std::string output_path(const char* text);
 
 // Prints "name (dmptk) VERSION" on stdout.
 void print_version();
