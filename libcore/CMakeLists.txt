@@ -18,3 +18,6 @@ target_include_directories(dmptk PUBLIC
 target_link_libraries(dmptk PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres)
 target_compile_definitions(dmptk PRIVATE DMPTK_VERSION="${PROJECT_VERSION}")
 set_target_properties(dmptk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+# Keep Ceres' (static) symbols out of libdmptk's dynamic symbol table, and drop
+# unneeded shared libraries: a tool's start-up is mostly the dynamic loader's work.
+target_link_options(dmptk PRIVATE -Wl,--exclude-libs,ALL -Wl,--as-needed -Wl,-O1)
