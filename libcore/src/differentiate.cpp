@@ -54,24 +54,31 @@ void differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Dif
   const bool even = uniform(t);
   std::vector<Eigen::RowVectorXd> cache1(static_cast<std::size_t>(size)), cache2(static_cast<std::size_t>(size));
   std::vector<bool> cached(static_cast<std::size_t>(size), false);
-  Eigen::RowVectorXd d1, d2;
+  Eigen::RowVectorXd own1, own2;
   for (Eigen::Index j = 0; j < n; ++j) {
     const Eigen::Index start = std::clamp<Eigen::Index>(j - k, 0, n - size);
-    const Eigen::Index at = j - start;
-    const auto slot = static_cast<std::size_t>(at);
-    if (even && cached[slot]) {
-      d1 = cache1[slot];
-      d2 = cache2[slot];
-    } else {
-      window_filters(t, start, size, at, degree, d1, d2);
-      if (even) {
-        cache1[slot] = d1;
-        cache2[slot] = d2;
+    const auto slot = static_cast<std::size_t>(j - start);
+    const Eigen::RowVectorXd* d1 = &own1;
+    const Eigen::RowVectorXd* d2 = &own2;
+    if (even) {
+      if (!cached[slot]) {
+        window_filters(t, start, size, j - start, degree, cache1[slot], cache2[slot]);
         cached[slot] = true;
       }
+      d1 = &cache1[slot];
+      d2 = &cache2[slot];
+    } else {
+      window_filters(t, start, size, j - start, degree, own1, own2);
     }
-    yd.row(j).noalias() = d1 * y.middleRows(start, size);
-    ydd.row(j).noalias() = d2 * y.middleRows(start, size);
+    for (Eigen::Index c = 0; c < y.cols(); ++c) {
+      double first = 0, second = 0;
+      for (Eigen::Index i = 0; i < size; ++i) {
+        first += (*d1)[i] * y(start + i, c);
+        second += (*d2)[i] * y(start + i, c);
+      }
+      yd(j, c) = first;
+      ydd(j, c) = second;
+    }
   }
 }
 

@@ -55,6 +55,38 @@ void Basis::activations(double x, Eigen::Ref<Eigen::VectorXd> psi) const {
   psi.array() = (-widths_.array() * (x - centres_.array()).square()).exp();
 }
 
+void Basis::activations(const Eigen::VectorXd& x, Eigen::MatrixXd& psi) const {
+  psi.resize(x.size(), size());
+  // Arguments below -700 are clamped: exp(-700) ~ 1e-304 is as good as 0 here, and it
+  // keeps exp out of subnormal numbers, which are many times slower.
+  for (int k = 0; k < size(); ++k)
+    psi.col(k).array() = (-widths_[k] * (x.array() - centres_[k]).square()).max(-700.0);
+  // glibc's exp (FMA code chosen at run time) is faster here than Eigen's SSE2 packet exp.
+  double* v = psi.data();
+  for (Eigen::Index i = 0; i < psi.size(); ++i) v[i] = std::exp(v[i]);
+}
+
+void Basis::normalised(const Eigen::VectorXd& x, Eigen::MatrixXd& phi, Eigen::MatrixXd& dphi_dx, Eigen::VectorXd& sum,
+                       Eigen::VectorXd& dsum) const {
+  activations(x, phi);
+  dphi_dx.resize(x.size(), size());
+  for (int k = 0; k < size(); ++k)
+    dphi_dx.col(k).array() = phi.col(k).array() * (-2.0 * widths_[k]) * (x.array() - centres_[k]);
+  sum = phi.rowwise().sum();
+  dsum = dphi_dx.rowwise().sum();
+  for (int k = 0; k < size(); ++k) {
+    phi.col(k).array() /= sum.array();
+    dphi_dx.col(k).array() = (dphi_dx.col(k).array() - phi.col(k).array() * dsum.array()) / sum.array();
+  }
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (!(sum[i] > 1e-250)) {
+      Eigen::VectorXd p(size()), d(size()), s(size());
+      normalised(x[i], p, d, s);
+      phi.row(i) = p.transpose();
+      dphi_dx.row(i) = d.transpose();
+    }
+}
+
 double phase(double t, double tau, double alpha_x) { return std::exp(-alpha_x * t / tau); }
 
 void Dmp::check(const std::string& where) const {
@@ -97,10 +129,15 @@ Table dmps_to_table(const std::vector<Dmp>& dmps) {
   for (const auto& [k, v] : first.extra_metadata)
     if (!is_constant_key(k)) table.set_meta(k, v);
   table.columns.push_back("tau");
-  for (const auto& dof : first.dofs) table.columns.push_back("y0." + dof);
-  for (const auto& dof : first.dofs) table.columns.push_back("g." + dof);
+  auto named = [](std::string prefix, const std::string& dof) { return prefix.append(".").append(dof); };
+  for (const auto& dof : first.dofs) table.columns.push_back(named("y0", dof));
+  for (const auto& dof : first.dofs) table.columns.push_back(named("g", dof));
   for (const auto& dof : first.dofs)
-    for (int k = 1; k <= n; ++k) table.columns.push_back("w" + std::to_string(k) + "." + dof);
+    for (int k = 1; k <= n; ++k) {
+      std::string weight = "w";  // (not "w" + ...: GCC 12 warns falsely, -Wrestrict)
+      weight += std::to_string(k);
+      table.columns.push_back(named(weight, dof));
+    }
   for (const auto& [name, value] : first.parameters) table.columns.push_back(name);
   table.data.resize(static_cast<Eigen::Index>(dmps.size()), static_cast<Eigen::Index>(table.columns.size()));
   for (std::size_t r = 0; r < dmps.size(); ++r) {

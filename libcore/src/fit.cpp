@@ -117,13 +117,6 @@ Eigen::MatrixXd sensitivities(const Trajectory& demo, const DmpConstants& consta
   return s;
 }
 
-Eigen::MatrixXd solve_ridge(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double ridge) {
-  Eigen::MatrixXd ata = a.transpose() * a;
-  const double lambda = ridge * ata.trace() / static_cast<double>(ata.rows());
-  ata.diagonal().array() += lambda;
-  return ata.ldlt().solve(a.transpose() * b);
-}
-
 // Samples from `measured` on are the rest tail, where the target is the goal itself: y(t) - g = 0.
 void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const FitOptions& options, Dmp& dmp,
                           const Eigen::VectorXd& amplitude) {
@@ -193,12 +186,15 @@ bool reserved_parameter(const std::string& key) {
 
 }  // namespace
 
-void forcing_targets(const Trajectory& demo, const DmpConstants& c, double tau, const Eigen::VectorXd& g,
+void forcing_targets(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& yd,
+                     const Eigen::MatrixXd& ydd, const DmpConstants& c, double tau, const Eigen::VectorXd& g,
                      Eigen::VectorXd& x, Eigen::MatrixXd& targets) {
-  x = (-(c.alpha_x / tau) * (demo.t.array() - demo.t[0])).exp();
+  x = (-(c.alpha_x / tau) * (t.array() - t[0])).exp();
+  targets.resize(y.rows(), y.cols());
   // Equation (1) with z = tau y' solved for f.
-  targets = tau * tau * demo.ydd.array() -
-            c.alpha_z * (c.beta_z * (g.transpose().replicate(demo.samples(), 1) - demo.y).array() - tau * demo.yd.array());
+  for (Eigen::Index d = 0; d < y.cols(); ++d)
+    targets.col(d).array() = tau * tau * ydd.col(d).array() -
+                             c.alpha_z * (c.beta_z * (g[d] - y.col(d).array()) - tau * yd.col(d).array());
 }
 
 Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator, double tail) {
@@ -255,39 +251,64 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
   }
 
   if (!(options.rest_tail >= 0 && options.rest_tail <= 10)) throw_usage("the rest tail must be from 0 to 10 (times tau)");
-  const Trajectory extended = with_rest_tail(demo, options.differentiator, options.rest_tail);
-  const Eigen::Index rows = extended.samples();
+  Eigen::MatrixXd velocity, acceleration;
+  if (demo.yd.size() == 0 || demo.ydd.size() == 0)
+    differentiate(demo.t, demo.y, options.differentiator, velocity, acceleration);
+  const Eigen::MatrixXd& yd = demo.yd.size() ? demo.yd : velocity;
+  const Eigen::MatrixXd& ydd = demo.ydd.size() ? demo.ydd : acceleration;
   Eigen::VectorXd x;
   Eigen::MatrixXd targets;
-  forcing_targets(extended, options.constants, dmp.tau, dmp.g, x, targets);
+  forcing_targets(demo.t, demo.y, yd, ydd, options.constants, dmp.tau, dmp.g, x, targets);
+  // The rest tail's samples (at the mean interval after tau) have target 0: they
+  // only add to the normal equations, so they are not built as data.
+  const auto tail = static_cast<Eigen::Index>(std::floor(options.rest_tail * static_cast<double>(samples - 1) + 1e-9));
+  const Eigen::Index rows = samples + tail;
+  Eigen::VectorXd phase_all(rows);
+  phase_all.head(samples) = x;
+  for (Eigen::Index k = 1; k <= tail; ++k)
+    phase_all[samples + k - 1] = std::exp(-options.constants.alpha_x * (1.0 + static_cast<double>(k) / static_cast<double>(samples - 1)));
   const Basis basis(n, options.constants);
   Eigen::MatrixXd v(n, dofs);  // amplitude * w
+  // Both regressions accumulate their normal equations over blocks of rows, so that
+  // memory stays small whatever the length of the demonstration.
+  constexpr Eigen::Index block = 256;
+  Eigen::MatrixXd rows_basis, dphi, rhs = Eigen::MatrixXd::Zero(n, dofs);
+  Eigen::VectorXd x_block, sum, dsum;
   if (options.method == FitMethod::lwr) {
-    Eigen::VectorXd psi(n);
-    Eigen::MatrixXd numerator = Eigen::MatrixXd::Zero(n, dofs);
+    // w_k = sum_j Psi_k(x_j) x_j f_j / sum_j Psi_k(x_j) x_j^2
+    targets.array().colwise() *= x.array();
     Eigen::VectorXd denominator = Eigen::VectorXd::Zero(n);
-    for (Eigen::Index j = 0; j < rows; ++j) {
-      basis.activations(x[j], psi);
-      numerator.noalias() += (psi * x[j]) * targets.row(j);
-      denominator += psi * (x[j] * x[j]);
+    for (Eigen::Index start = 0; start < rows; start += block) {
+      const Eigen::Index len = std::min(block, rows - start), measured = std::clamp<Eigen::Index>(samples - start, 0, len);
+      x_block = phase_all.segment(start, len);
+      basis.activations(x_block, rows_basis);
+      denominator.noalias() += rows_basis.transpose() * x_block.array().square().matrix();
+      if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
     }
     for (int k = 0; k < n; ++k) {
       if (!(denominator[k] > 0))
         throw_data("", "basis function " + std::to_string(k + 1) + " covers no sample; use fewer basis functions");
-      v.row(k) = numerator.row(k) / denominator[k];
+      v.row(k) = rhs.row(k) / denominator[k];
     }
   } else {
-    Eigen::MatrixXd design(rows, n);
-    Eigen::VectorXd phi(n), dphi(n), scratch(n);
-    for (Eigen::Index j = 0; j < rows; ++j) {
-      basis.normalised(x[j], phi, dphi, scratch);
-      design.row(j) = (phi * x[j]).transpose();
+    // Columns phi_k(x) x of eq. (4); ridge-regularised normal equations.
+    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+    for (Eigen::Index start = 0; start < rows; start += block) {
+      const Eigen::Index len = std::min(block, rows - start), measured = std::clamp<Eigen::Index>(samples - start, 0, len);
+      x_block = phase_all.segment(start, len);
+      basis.normalised(x_block, rows_basis, dphi, sum, dsum);
+      rows_basis.array().colwise() *= x_block.array();
+      normal.selfadjointView<Eigen::Lower>().rankUpdate(rows_basis.transpose());
+      if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
     }
-    v = solve_ridge(design, targets, options.ridge);
+    const double lambda = options.ridge * normal.trace() / n;
+    normal.diagonal().array() += lambda;
+    v = normal.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
   }
   dmp.w = v * amplitude.cwiseInverse().asDiagonal();
   if (!dmp.w.allFinite()) throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");
-  if (options.method == FitMethod::ceres) fit_trajectory_space(extended, samples, options, dmp, amplitude);
+  if (options.method == FitMethod::ceres)
+    fit_trajectory_space(with_rest_tail(demo, options.differentiator, options.rest_tail), samples, options, dmp, amplitude);
 
   for (const auto& [key, value] : demo.metadata) {
     if (reserved_parameter(key)) continue;

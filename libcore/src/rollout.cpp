@@ -41,15 +41,10 @@ void Integrator::prepare(const Dmp& dmp) {
   if (n != basis_size_ || c.alpha_x != constants_.alpha_x || c.width_scale != constants_.width_scale) {
     basis_ = Basis(n, c);
     basis_size_ = n;
-    phi_.resize(n);
-    dphi_.resize(n);
-    scratch_.resize(n);
   }
   if (c.alpha_z != constants_.alpha_z || c.beta_z != constants_.beta_z) map_.h = -1;
   constants_ = c;
   const auto d = static_cast<Eigen::Index>(dmp.dofs.size());
-  f_.resize(d);
-  df_.resize(d);
   amplitude_.resize(d);
   if (c.forcing_scale == ForcingScale::amplitude)
     amplitude_ = dmp.g - dmp.y0;
@@ -57,15 +52,58 @@ void Integrator::prepare(const Dmp& dmp) {
     amplitude_.setOnes();
 }
 
-void Integrator::forcing(const Dmp& dmp, double s) {
+void Integrator::forcing_on_grid(const Dmp& dmp) {
+  // f and df/ds on the uniform forcing grid g_i = i H, H <= max_phase_step, ...
   const double ax = dmp.constants.alpha_x;
-  const double x = std::exp(-ax * s);
-  basis_.normalised(x, phi_, dphi_, scratch_);
-  f_.noalias() = dmp.w.transpose() * phi_;    // sum w phi
-  df_.noalias() = dmp.w.transpose() * dphi_;  // sum w dphi/dx
-  // f = x sum(w phi) (eq. 4); df/ds = (sum(w phi) + x sum(w dphi/dx)) dx/ds, dx/ds = -alpha_x x.
-  df_.array() = amplitude_.array() * (f_.array() + x * df_.array()) * (-ax * x);
-  f_.array() = amplitude_.array() * x * f_.array();
+  const Eigen::Index points = s_.size();
+  const double s_last = s_[points - 1];
+  const Eigen::Index cells = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::ceil(s_last / max_phase_step(dmp.basis_size()) - 1e-9)));
+  const double cell = s_last / static_cast<double>(cells);
+  grid_.resize(cells + 1);
+  for (Eigen::Index i = 0; i <= cells; ++i) grid_[i] = i == cells ? s_last : static_cast<double>(i) * cell;
+  x_ = (-ax * grid_.array()).exp();  // eq. (3) solved
+  basis_.normalised(x_, phi_, dphi_, sum_, dsum_);
+  grid_f_.noalias() = phi_ * dmp.w;    // sum_k w_k phi_k
+  grid_df_.noalias() = dphi_ * dmp.w;  // sum_k w_k dphi_k/dx
+  for (Eigen::Index d = 0; d < grid_f_.cols(); ++d) {
+    // df/ds = (sum w phi + x sum w dphi/dx) dx/ds with dx/ds = -alpha_x x; f = x sum w phi (eq. 4).
+    grid_df_.col(d).array() =
+        amplitude_[d] * (grid_f_.col(d).array() + x_.array() * grid_df_.col(d).array()) * (-ax * x_.array());
+    grid_f_.col(d).array() *= amplitude_[d] * x_.array();
+  }
+  // ... then carried to the integration points by the cubic Hermite interpolant of each cell:
+  // weights first (vectorised), then one pass per DOF.
+  cell_of_.resize(static_cast<std::size_t>(points));
+  Eigen::Index i = 0;
+  for (Eigen::Index p = 0; p < points; ++p) {
+    while (i + 1 < cells && s_[p] > grid_[i + 1]) ++i;
+    cell_of_[static_cast<std::size_t>(p)] = i;
+    hermite_(p, 0) = std::clamp((s_[p] - grid_[i]) / cell, 0.0, 1.0);
+  }
+  const auto u = hermite_.col(0).array();
+  const Eigen::ArrayXd u2 = u * u, u3 = u2 * u;
+  hermite_.col(1) = 2 * u3 - 3 * u2 + 1;           // value weights: f_i
+  hermite_.col(2) = (u3 - 2 * u2 + u) * cell;      //   df_i
+  hermite_.col(3) = 3 * u2 - 2 * u3;               //   f_{i+1}
+  hermite_.col(4) = (u3 - u2) * cell;              //   df_{i+1}
+  hermite_.col(5) = (6 * u2 - 6 * u) / cell;       // slope weights: f_i (and minus this for f_{i+1})
+  hermite_.col(6) = 3 * u2 - 4 * u + 1;            //   df_i
+  hermite_.col(7) = 3 * u2 - 2 * u;                //   df_{i+1}
+  const auto d = grid_f_.cols();
+  f_.resize(points, d);
+  df_.resize(points, d);
+  for (Eigen::Index k = 0; k < d; ++k) {
+    const double* __restrict gf = grid_f_.col(k).data();
+    const double* __restrict gd = grid_df_.col(k).data();
+    double* __restrict out_f = f_.col(k).data();
+    double* __restrict out_d = df_.col(k).data();
+    for (Eigen::Index p = 0; p < points; ++p) {
+      const Eigen::Index c = cell_of_[static_cast<std::size_t>(p)];
+      const double f0 = gf[c], f1 = gf[c + 1], d0 = gd[c], d1 = gd[c + 1];
+      out_f[p] = hermite_(p, 1) * f0 + hermite_(p, 2) * d0 + hermite_(p, 3) * f1 + hermite_(p, 4) * d1;
+      out_d[p] = hermite_(p, 5) * (f0 - f1) + hermite_(p, 6) * d0 + hermite_(p, 7) * d1;
+    }
+  }
 }
 
 void Integrator::roll_out(const Dmp& dmp, const RollOutOptions& options, Trajectory& out) {
@@ -103,43 +141,64 @@ void Integrator::integrate(const Dmp& dmp, const Eigen::VectorXd& t, Eigen::Matr
   if (yd) yd->resize(n, d);
   if (ydd) ydd->resize(n, d);
   if (n == 0) return;
+
+  // The grid in phase time: each sample interval split into equal internal steps.
   const double max_step = max_phase_step(dmp.basis_size());
+  sample_s_ = (t.array() - t[0]) / tau;
+  substeps_.resize(static_cast<std::size_t>(n - 1));
+  Eigen::Index points = 1;
+  for (Eigen::Index j = 1; j < n; ++j) {
+    const double hs = sample_s_[j] - sample_s_[j - 1];
+    if (!(hs > 0)) throw_data("", "internal: sample times must increase");
+    const int m = hs <= max_step ? 1 : static_cast<int>(std::ceil(hs / max_step - 1e-9));
+    substeps_[static_cast<std::size_t>(j - 1)] = m;
+    points += m;
+  }
+  s_.resize(points);
+  hermite_.resize(points, 8);
+  s_[0] = 0;
+  for (Eigen::Index j = 1, p = 1; j < n; ++j) {
+    const double s0 = sample_s_[j - 1], s1 = sample_s_[j];
+    const int m = substeps_[static_cast<std::size_t>(j - 1)];
+    for (int i = 1; i < m; ++i) s_[p++] = s0 + i * ((s1 - s0) / m);
+    s_[p++] = s1;
+  }
+  forcing_on_grid(dmp);
+
+  // Step the linear system exactly between grid points (see rollout.hpp).
   y_ = dmp.y0;
   z_.setZero(d);
-  forcing(dmp, 0.0);
-  u0_ = az * bz * dmp.g + f_;
-  du0_ = df_;
   // y' = z / tau (eq. 2); y'' = z' / tau = (u - alpha_z beta_z y - alpha_z z) / tau^2 (eq. 1).
-  auto record = [&](Eigen::Index j) {
-    y.row(j) = y_.transpose();
-    if (yd) yd->row(j) = (z_ / tau).transpose();
-    if (ydd) ydd->row(j) = ((u0_.array() - az * bz * y_.array() - az * z_.array()) / (tau * tau)).matrix().transpose();
+  auto record = [&](Eigen::Index j, Eigen::Index p) {
+    for (Eigen::Index k = 0; k < d; ++k) {
+      y(j, k) = y_[k];
+      if (yd) (*yd)(j, k) = z_[k] / tau;
+      if (ydd) (*ydd)(j, k) = (az * (bz * (dmp.g[k] - y_[k]) - z_[k]) + f_(p, k)) / (tau * tau);
+    }
   };
-  record(0);
-  double s0 = 0;
+  record(0, 0);
+  const double* __restrict f = f_.data();
+  const double* __restrict df = df_.data();
+  double* __restrict yy = y_.data();
+  double* __restrict zz = z_.data();
+  Eigen::Index p = 0;
   for (Eigen::Index j = 1; j < n; ++j) {
-    const double s_end = (t[j] - t[0]) / tau;
-    const double hs = s_end - s0;
-    if (!(hs > 0)) throw_data("", "internal: sample times must increase");
-    const int m = std::max(1, static_cast<int>(std::ceil(hs / max_step - 1e-9)));
-    const double h = hs / m;
+    const int m = substeps_[static_cast<std::size_t>(j - 1)];
+    const double h = m == 1 ? s_[p + 1] - s_[p] : (s_[p + m] - s_[p]) / m;
     if (!(std::abs(h - map_.h) <= 1e-9 * h)) map_ = step_map(az, bz, h);
-    const Eigen::Matrix2d& p = map_.phi;
+    const double p00 = map_.phi(0, 0), p01 = map_.phi(0, 1), p10 = map_.phi(1, 0), p11 = map_.phi(1, 1);
     const Eigen::Matrix<double, 2, 4>& gm = map_.gamma;
-    for (int i = 1; i <= m; ++i) {
-      forcing(dmp, i == m ? s_end : s0 + i * h);
+    for (int i = 0; i < m; ++i, ++p) {
       for (Eigen::Index k = 0; k < d; ++k) {
-        const double u1 = az * bz * dmp.g[k] + f_[k];
-        const double yk = y_[k], zk = z_[k];
-        const double a = u0_[k], b = h * du0_[k], c = u1, e = h * df_[k];
-        y_[k] = p(0, 0) * yk + p(0, 1) * zk + gm(0, 0) * a + gm(0, 1) * b + gm(0, 2) * c + gm(0, 3) * e;
-        z_[k] = p(1, 0) * yk + p(1, 1) * zk + gm(1, 0) * a + gm(1, 1) * b + gm(1, 2) * c + gm(1, 3) * e;
-        u0_[k] = u1;
-        du0_[k] = df_[k];
+        const double constant = az * bz * dmp.g[k];
+        const Eigen::Index at = k * points + p;
+        const double a = constant + f[at], b = h * df[at], c = constant + f[at + 1], e = h * df[at + 1];
+        const double yk = yy[k], zk = zz[k];
+        yy[k] = p00 * yk + p01 * zk + (gm(0, 0) * a + gm(0, 1) * b + gm(0, 2) * c + gm(0, 3) * e);
+        zz[k] = p10 * yk + p11 * zk + (gm(1, 0) * a + gm(1, 1) * b + gm(1, 2) * c + gm(1, 3) * e);
       }
     }
-    s0 = s_end;
-    record(j);
+    record(j, p);
   }
 }
 

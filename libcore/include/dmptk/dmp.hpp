@@ -53,6 +53,14 @@ class Basis {
   // Unnormalised Psi_k(x) (for locally weighted regression).
   void activations(double x, Eigen::Ref<Eigen::VectorXd> psi) const;
 
+  // The same on many phases at once (x.size() x N), in one vectorised pass:
+  // the form the roll-out and the fits use.
+  void activations(const Eigen::VectorXd& x, Eigen::MatrixXd& psi) const;
+  // sum and dsum are scratch (x.size()); rows where every Psi_k underflows are
+  // recomputed by the scalar, shifted form.
+  void normalised(const Eigen::VectorXd& x, Eigen::MatrixXd& phi, Eigen::MatrixXd& dphi_dx, Eigen::VectorXd& sum,
+                  Eigen::VectorXd& dsum) const;
+
  private:
   Eigen::VectorXd centres_;
   Eigen::VectorXd widths_;

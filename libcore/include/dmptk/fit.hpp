@@ -56,9 +56,10 @@ const char* to_string(RobustLoss loss);
 Dmp fit_dmp(const Trajectory& demo, const FitOptions& options);
 FitReport reproduction_error(const Dmp& dmp, const Trajectory& demo);
 
-// Phase x_j (eq. 3) and forcing-term targets (samples x DOF) of a demonstration
-// whose yd and ydd are filled.
-void forcing_targets(const Trajectory& demo, const DmpConstants& constants, double tau, const Eigen::VectorXd& g,
+// Phase x_j (eq. 3) and forcing-term targets (samples x DOF) of sampled
+// positions with their velocities and accelerations.
+void forcing_targets(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& yd,
+                     const Eigen::MatrixXd& ydd, const DmpConstants& constants, double tau, const Eigen::VectorXd& g,
                      Eigen::VectorXd& x, Eigen::MatrixXd& targets);
 // The demonstration with yd, ydd filled (given, or by the differentiator) and
 // `tail` seconds of rest at its last position appended at its mean sample interval.

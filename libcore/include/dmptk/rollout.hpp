@@ -3,16 +3,20 @@
 // Scheme: in phase time s = t / tau the transformation system is linear with
 // input u(s) = alpha_z beta_z g + f(x(s)). It is advanced exactly over each
 // step (matrix exponential of the system augmented with a cubic input), with
-// u interpolated between step ends by a cubic Hermite polynomial built from
-// u and du/ds, both known in closed form. The phase is exact (x = e^{-alpha_x s}).
-// Only the interpolation of f approximates: O(h^4). Output samples are split
-// into internal steps of at most min(0.01, 1/(8 N)) in s. Start at rest (z = 0).
+// u over each step the cubic Hermite polynomial of its end values and slopes.
+// f and df/ds are computed in closed form (the phase is exact, x = e^{-alpha_x s})
+// on a uniform grid of step H <= min(0.01, 1/(8 N)) in s and carried to the
+// integration points by that grid's cubic Hermite interpolant; output samples
+// further apart than H are split into internal steps of at most H. Only the
+// interpolation of f approximates: O(H^4). Start at rest (z = 0).
 #pragma once
 
 #include "dmptk/dmp.hpp"
 #include "dmptk/trajectory.hpp"
 
 #include <Eigen/Core>
+
+#include <vector>
 
 namespace dmptk {
 
@@ -42,7 +46,8 @@ class Integrator {
 
  private:
   void prepare(const Dmp& dmp);
-  void forcing(const Dmp& dmp, double s);  // fills f_, df_ for phase time s
+  // f and df/ds (points x DOF) at the integration points s_.
+  void forcing_on_grid(const Dmp& dmp);
   // Samples at times t; yd and ydd are filled when not null.
   void integrate(const Dmp& dmp, const Eigen::VectorXd& t, Eigen::MatrixXd& y, Eigen::MatrixXd* yd,
                  Eigen::MatrixXd* ydd);
@@ -51,10 +56,17 @@ class Integrator {
   int basis_size_ = -1;
   DmpConstants constants_;
   StepMap map_;
-  Eigen::VectorXd phi_, dphi_, scratch_;
-  Eigen::VectorXd f_, df_;  // per DOF: f and df/ds
+  std::vector<int> substeps_;          // per sample interval
+  Eigen::VectorXd sample_s_;           // samples, phase time
+  std::vector<Eigen::Index> cell_of_;  // per integration point: its forcing-grid cell
+  Eigen::MatrixXd hermite_;            // per integration point: u and the interpolation weights
+  Eigen::VectorXd s_;                  // integration points, phase time
+  Eigen::MatrixXd f_, df_;             // integration points x DOF
+  Eigen::VectorXd grid_, x_, sum_, dsum_;  // forcing grid: phase time, phase, scratch
+  Eigen::MatrixXd phi_, dphi_;         // forcing grid x basis
+  Eigen::MatrixXd grid_f_, grid_df_;   // forcing grid x DOF
   Eigen::VectorXd amplitude_;
-  Eigen::VectorXd y_, z_, u0_, du0_;  // per DOF, phase time
+  Eigen::VectorXd y_, z_;              // per DOF, phase time
 };
 
 // Largest internal step in phase time for N basis functions.

@@ -1,0 +1,15 @@
+# Google Benchmark programs (DESIGN §9). Run them with bench/run.sh <build-dir>,
+# which expects a Release build.
+find_package(benchmark REQUIRED)
+
+set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup)
+foreach(bench ${DMPTK_BENCHMARKS})
+  add_executable(${bench} ${bench}.cpp)
+  target_link_libraries(${bench} PRIVATE dmptk benchmark::benchmark)
+  # <build>/bench/, beside <build>/lib/, so that the $ORIGIN/../lib RPATH finds libdmptk.
+  set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+# The start-up benchmark spawns the tools from the build's bin/ (DMPTK_BENCH_BIN_DIR overrides).
+target_compile_definitions(bench_startup PRIVATE DMPTK_BENCH_DEFAULT_BIN_DIR="$<TARGET_FILE_DIR:dmp-fit>")
+add_dependencies(bench_startup dmp-fit dmp-run)

@@ -1,0 +1,244 @@
+// DMP fitting and roll-out speed.
+//
+// The demonstration: 1000 samples at 500 Hz (tau = 1.998 s) of 3 DOF, each a
+// minimum-jerk point-to-point motion with a sin^2 bump on top (a via point),
+// with exact velocities and accelerations. "derivs:given" fits with yd/ydd in
+// the trajectory; "derivs:smoothed" leaves them out, so that fit_dmp runs the
+// smoothing differentiator first.
+//
+// The roll-out integrates a DMP fitted (ls) to that demonstration over tau with
+// dt = tau / 1000 (1001 samples), reusing the Integrator and the output
+// Trajectory, as a learner does roll-out after roll-out.
+//
+// fit_dmp appends a rest tail of FitOptions::rest_tail * tau (default 0.5, so
+// 1500 rows are regressed); the rest_tail:0 variants fit the 1000 samples alone.
+//
+// The Part/ benchmarks (Differentiate, WithRestTail, ForcingTargets,
+// BasisNormalised, BasisActivations) split the totals into their parts.
+#include "dmptk/differentiate.hpp"
+#include "dmptk/dmp.hpp"
+#include "dmptk/fit.hpp"
+#include "dmptk/rollout.hpp"
+#include "dmptk/trajectory.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace {
+
+constexpr Eigen::Index samples = 1000;
+constexpr double sample_dt = 0.002;
+
+// Minor page faults so far. Where memory is freed back to the kernel between
+// iterations (glibc trims the heap top above 128 KiB free), each iteration
+// faults it in again, and on this VM a fault costs microseconds.
+long minor_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+void count_faults(benchmark::State& state, long before) {
+  if (state.iterations() > 0)
+    state.counters["faults"] = static_cast<double>(minor_faults() - before) / static_cast<double>(state.iterations());
+}
+
+dmptk::Trajectory make_demo(bool derivatives) {
+  dmptk::Trajectory demo;
+  demo.dofs = {"x", "y", "z"};
+  demo.t.resize(samples);
+  demo.y.resize(samples, 3);
+  demo.yd.resize(samples, 3);
+  demo.ydd.resize(samples, 3);
+  const double duration = sample_dt * static_cast<double>(samples - 1);
+  const double start[3] = {0.1, -0.4, 0.8};
+  const double goal[3] = {0.6, 0.3, 0.5};
+  const double bump[3] = {0.15, -0.1, 0.2};
+  const double pi = std::numbers::pi;
+  for (Eigen::Index j = 0; j < samples; ++j) {
+    const double t = sample_dt * static_cast<double>(j);
+    const double s = t / duration;
+    demo.t[j] = t;
+    const double p = s * s * s * (10 - 15 * s + 6 * s * s);
+    const double dp = 30 * s * s * (1 - s) * (1 - s);
+    const double ddp = 60 * s * (1 - 3 * s + 2 * s * s);
+    for (int d = 0; d < 3; ++d) {
+      const double a = goal[d] - start[d];
+      const double b = bump[d];
+      demo.y(j, d) = start[d] + a * p + b * std::sin(pi * s) * std::sin(pi * s);
+      demo.yd(j, d) = (a * dp + b * pi * std::sin(2 * pi * s)) / duration;
+      demo.ydd(j, d) = (a * ddp + b * 2 * pi * pi * std::cos(2 * pi * s)) / (duration * duration);
+    }
+  }
+  if (!derivatives) {
+    demo.yd.resize(0, 0);
+    demo.ydd.resize(0, 0);
+  }
+  return demo;
+}
+
+const dmptk::Trajectory& demo(bool derivatives) {
+  static const dmptk::Trajectory with = make_demo(true);
+  static const dmptk::Trajectory without = make_demo(false);
+  return derivatives ? with : without;
+}
+
+void fit(benchmark::State& state, dmptk::FitMethod method, int basis, bool derivatives, double rest_tail) {
+  dmptk::FitOptions options;
+  options.method = method;
+  options.basis = basis;
+  options.rest_tail = rest_tail;
+  const dmptk::Trajectory& d = demo(derivatives);
+  {
+    // A fit that does not reproduce the demonstration measures nothing useful.
+    const dmptk::FitReport r = dmptk::reproduction_error(dmptk::fit_dmp(d, options), d);
+    for (int k = 0; k < 3; ++k)
+      if (!(r.rms[k] < 0.05 * r.range[k])) {
+        state.SkipWithError("fit does not reproduce the demonstration");
+        return;
+      }
+  }
+  const long faults = minor_faults();
+  for (auto _ : state) {
+    dmptk::Dmp dmp = dmptk::fit_dmp(d, options);
+    benchmark::DoNotOptimize(dmp.w.data());
+  }
+  count_faults(state, faults);
+  state.SetItemsProcessed(state.iterations() * samples);
+  state.counters["rows"] = static_cast<double>(samples) * (1 + rest_tail);
+}
+
+void roll_out(benchmark::State& state, int basis, bool derivatives) {
+  dmptk::FitOptions options;
+  options.method = dmptk::FitMethod::ls;
+  options.basis = basis;
+  const dmptk::Dmp dmp = dmptk::fit_dmp(demo(true), options);
+  dmptk::RollOutOptions ro;
+  ro.dt = dmp.tau / 1000;
+  ro.velocities = derivatives;
+  ro.accelerations = derivatives;
+  dmptk::Integrator integrator;
+  dmptk::Trajectory out;
+  integrator.roll_out(dmp, ro, out);
+  if (out.samples() != 1001 || !((out.y.row(1000) - dmp.g.transpose()).norm() < 0.05)) {
+    state.SkipWithError("roll-out has the wrong size or does not reach the goal");
+    return;
+  }
+  const long faults = minor_faults();
+  for (auto _ : state) {
+    integrator.roll_out(dmp, ro, out);
+    benchmark::DoNotOptimize(out.y.data());
+  }
+  count_faults(state, faults);
+  state.SetItemsProcessed(state.iterations() * 1000);
+}
+
+void BM_Differentiate(benchmark::State& state) {
+  const dmptk::Trajectory& d = demo(false);
+  Eigen::MatrixXd yd, ydd;
+  for (auto _ : state) {
+    dmptk::differentiate(d.t, d.y, dmptk::DifferentiatorOptions{}, yd, ydd);
+    benchmark::DoNotOptimize(yd.data());
+    benchmark::DoNotOptimize(ydd.data());
+  }
+}
+
+// What fit_dmp does before the regression: fill yd, ydd (given, or the
+// differentiator) and append the default rest tail.
+void BM_WithRestTail(benchmark::State& state, bool derivatives) {
+  const dmptk::Trajectory& d = demo(derivatives);
+  const double tail = dmptk::FitOptions{}.rest_tail;
+  const long faults = minor_faults();
+  for (auto _ : state) {
+    dmptk::Trajectory extended = dmptk::with_rest_tail(d, dmptk::DifferentiatorOptions{}, tail);
+    benchmark::DoNotOptimize(extended.y.data());
+  }
+  count_faults(state, faults);
+}
+
+void BM_ForcingTargets(benchmark::State& state) {
+  const dmptk::Trajectory d = dmptk::with_rest_tail(demo(true), dmptk::DifferentiatorOptions{}, dmptk::FitOptions{}.rest_tail);
+  const dmptk::DmpConstants c;
+  const double tau = demo(true).t[samples - 1] - demo(true).t[0];
+  const Eigen::VectorXd g = demo(true).y.row(samples - 1).transpose();
+  Eigen::VectorXd x;
+  Eigen::MatrixXd targets;
+  for (auto _ : state) {
+    dmptk::forcing_targets(d.t, d.y, d.yd, d.ydd, c, tau, g, x, targets);
+    benchmark::DoNotOptimize(targets.data());
+  }
+}
+
+void BM_BasisNormalised(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const dmptk::Basis basis(n, dmptk::DmpConstants{});
+  Eigen::VectorXd phi(n), dphi(n), scratch(n);
+  double x = 1;
+  for (auto _ : state) {
+    basis.normalised(x, phi, dphi, scratch);
+    benchmark::DoNotOptimize(phi.data());
+    benchmark::DoNotOptimize(dphi.data());
+    x = x > 0.14 ? x * 0.999 : 1.0;
+  }
+}
+
+void BM_BasisActivations(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const dmptk::Basis basis(n, dmptk::DmpConstants{});
+  Eigen::VectorXd psi(n);
+  double x = 1;
+  for (auto _ : state) {
+    basis.activations(x, psi);
+    benchmark::DoNotOptimize(psi.data());
+    x = x > 0.14 ? x * 0.999 : 1.0;
+  }
+}
+
+void register_all() {
+  const std::pair<dmptk::FitMethod, const char*> methods[] = {
+      {dmptk::FitMethod::lwr, "lwr"}, {dmptk::FitMethod::ls, "ls"}, {dmptk::FitMethod::ceres, "ceres"}};
+  const double default_tail = dmptk::FitOptions{}.rest_tail;
+  for (const auto& [method, name] : methods)
+    for (int basis : {10, 50})
+      for (bool derivatives : {true, false}) {
+        const std::string label = std::string("Fit/") + name + "/basis:" + std::to_string(basis) +
+                                  (derivatives ? "/derivs:given" : "/derivs:smoothed");
+        benchmark::RegisterBenchmark(label.c_str(), fit, method, basis, derivatives, default_tail)
+            ->Unit(method == dmptk::FitMethod::ceres ? benchmark::kMillisecond : benchmark::kMicrosecond);
+      }
+  // Without the rest tail: the 1000 demonstrated samples only.
+  for (bool derivatives : {true, false}) {
+    const std::string label = std::string("Fit/lwr/basis:10") + (derivatives ? "/derivs:given" : "/derivs:smoothed") +
+                              "/rest_tail:0";
+    benchmark::RegisterBenchmark(label.c_str(), fit, dmptk::FitMethod::lwr, 10, derivatives, 0.0)
+        ->Unit(benchmark::kMicrosecond);
+  }
+  for (int basis : {10, 50})
+    for (bool derivatives : {false, true}) {
+      const std::string label = "RollOut/basis:" + std::to_string(basis) + (derivatives ? "/y+yd+ydd" : "/y");
+      benchmark::RegisterBenchmark(label.c_str(), roll_out, basis, derivatives)->Unit(benchmark::kMicrosecond);
+    }
+  benchmark::RegisterBenchmark("Part/Differentiate", BM_Differentiate)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Part/WithRestTail/derivs:given", BM_WithRestTail, true)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Part/WithRestTail/derivs:smoothed", BM_WithRestTail, false)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Part/ForcingTargets", BM_ForcingTargets)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Part/BasisNormalised", BM_BasisNormalised)->Arg(10)->Arg(50);
+  benchmark::RegisterBenchmark("Part/BasisActivations", BM_BasisActivations)->Arg(10)->Arg(50);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
