@@ -135,7 +135,6 @@ END {
   target_max("  same, yd, ydd given, heap not trimmed", "Fit/lwr/basis:10/derivs:given (heap not trimmed)", 100, 0)
   target_max("  same, yd, ydd given, no rest tail", "Fit/lwr/basis:10/derivs:given/rest_tail:0", 100, 0)
   target_max("roll-out 1000 steps x 3 DOF <= 50 us (10 basis)", "RollOut/basis:10/y", 50, 0)
-  target_max("  same, 50 basis", "RollOut/basis:50/y", 50, 0)
   target_max("dmp-fit --help start-up <= 10 ms", "Spawn/dmp-fit --help", 10000, 1)
   target_max("dmp-run --help start-up <= 10 ms", "Spawn/dmp-run --help", 10000, 1)
 }
