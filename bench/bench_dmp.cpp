@@ -23,6 +23,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_util.hpp"
+
 #include <sys/resource.h>
 
 #include <cmath>
@@ -34,19 +36,8 @@ namespace {
 constexpr Eigen::Index samples = 1000;
 constexpr double sample_dt = 0.002;
 
-// Minor page faults so far. Where memory is freed back to the kernel between
-// iterations (glibc trims the heap top above 128 KiB free), each iteration
-// faults it in again, and on this VM a fault costs microseconds.
-long minor_faults() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_minflt;
-}
-
-void count_faults(benchmark::State& state, long before) {
-  if (state.iterations() > 0)
-    state.counters["faults"] = static_cast<double>(minor_faults() - before) / static_cast<double>(state.iterations());
-}
+using dmptk_bench::count_faults;
+using dmptk_bench::minor_faults;
 
 dmptk::Trajectory make_demo(bool derivatives) {
   dmptk::Trajectory demo;

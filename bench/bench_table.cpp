@@ -19,6 +19,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_util.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -103,18 +105,8 @@ const TempFiles& files() {
   return f;
 }
 
-// Minor page faults so far: on this kind of VM a first touch of fresh memory is
-// expensive, so reporting them per table explains differences between variants.
-long minor_faults() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_minflt;
-}
-
-void count_faults(benchmark::State& state, long before) {
-  if (state.iterations() > 0)
-    state.counters["faults"] = static_cast<double>(minor_faults() - before) / static_cast<double>(state.iterations());
-}
+using dmptk_bench::count_faults;
+using dmptk_bench::minor_faults;
 
 // A benchmark that measures nothing valid must not report a number.
 bool same_table(const dmptk::Table& a, const dmptk::Table& b) {

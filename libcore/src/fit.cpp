@@ -140,7 +140,7 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
     double scale = options.loss_scale;
     if (scale < 0) {
       const double sigma = 1.4826 * median((residual.array() - median(residual)).abs().matrix());
-      const double range = target.maxCoeff() - target.minCoeff();
+      const double range = demo.y.col(d).head(measured).maxCoeff() - demo.y.col(d).head(measured).minCoeff();
       scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) * std::max(sigma, 1e-9 * range + 1e-12);
     }
     std::unique_ptr<ceres::LossFunction> loss;
