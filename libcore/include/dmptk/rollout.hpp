@@ -27,7 +27,8 @@ struct RollOutOptions {
   bool accelerations = false;   // fill Trajectory::ydd
 };
 
-// Reusable workspace: after the first call with a given size, roll_out allocates nothing.
+// Reusable workspace: after a first call with the same sizes, the numeric work of
+// roll_out allocates nothing (buffers are kept between calls).
 class Integrator {
  public:
   // Integrates `dmp` and writes the samples into `out` (t, y and, if asked, yd, ydd).
