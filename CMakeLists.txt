@@ -21,6 +21,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 # Executables in bin/, libdmptk in lib/, in the build tree as when installed,
 # so that one relative RPATH serves both.

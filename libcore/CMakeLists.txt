@@ -5,6 +5,7 @@ add_library(dmptk SHARED
   src/error.cpp
   src/fit.cpp
   src/io.cpp
+  src/kinematics.cpp
   src/rng.cpp
   src/rollout.cpp
   src/table.cpp
@@ -15,7 +16,8 @@ add_library(dmptk::dmptk ALIAS dmptk)
 target_include_directories(dmptk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(dmptk PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres)
+target_link_libraries(dmptk PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres ${urdfdom_LIBRARIES})
+target_include_directories(dmptk SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(dmptk PRIVATE DMPTK_VERSION="${PROJECT_VERSION}")
 set_target_properties(dmptk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 # Keep Ceres' (static) symbols out of libdmptk's dynamic symbol table, and drop
