@@ -1,4 +1,5 @@
 add_library(dmptk SHARED
+  src/ballistics.cpp
   src/cli.cpp
   src/differentiate.cpp
   src/dmp.cpp
