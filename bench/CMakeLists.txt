@@ -2,7 +2,7 @@
 # which expects a Release build.
 find_package(benchmark REQUIRED)
 
-set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup)
+set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup bench_world)
 foreach(bench ${DMPTK_BENCHMARKS})
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE dmptk benchmark::benchmark)

@@ -21,7 +21,7 @@ case $1 in -h | --help) usage ;; esac
 build=$1
 shift
 
-programs="bench_table bench_dmp bench_startup"
+programs="bench_table bench_dmp bench_startup bench_world"
 for p in $programs; do
   if [ ! -x "$build/bench/$p" ]; then
     echo "run.sh: $build/bench/$p not found; configure with -DDMPTK_BENCH=ON and build first" >&2

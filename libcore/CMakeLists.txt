@@ -11,6 +11,7 @@ add_library(dmptk SHARED
   src/rollout.cpp
   src/table.cpp
   src/table_io.cpp
+  src/tracking.cpp
   src/trajectory.cpp
 )
 add_library(dmptk::dmptk ALIAS dmptk)
