@@ -1,6 +1,7 @@
 add_library(dmptk SHARED
   src/ballistics.cpp
   src/cli.cpp
+  src/cup.cpp
   src/differentiate.cpp
   src/dmp.cpp
   src/error.cpp
