@@ -1,6 +1,7 @@
 #include "dmptk/dmp.hpp"
 #include "dmptk/error.hpp"
 #include "dmptk/table_io.hpp"
+#include "test_tables.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,17 +66,9 @@ Dmp sample_dmp() {
   m.extra_metadata = {{"sample_dt", "0.002"}};
   return m;
 }
-Table parse(const std::string& text) {
-  Input in = Input::from_string(text, "in");
-  return read_one_table(in);
-}
+using test_support::parse_table;
 std::string error_of(const std::string& text) {
-  try {
-    dmps_from_table(parse(text));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::error_of(text, [](const Table& t) { dmps_from_table(t); });
 }
 }  // namespace
 
@@ -102,7 +95,7 @@ TEST(DmpTable, RoundTripKeepsThetaConstantsAndParameters) {
 }
 
 TEST(DmpTable, ColumnOrderDoesNotMatterAndConstantsDefault) {
-  std::vector<Dmp> d = dmps_from_table(parse("w2.x,g.x,tau,w1.x,y0.x\n2,1,0.5,1,0\n"));
+  std::vector<Dmp> d = dmps_from_table(parse_table("w2.x,g.x,tau,w1.x,y0.x\n2,1,0.5,1,0\n"));
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].w(0, 0), 1);
   EXPECT_EQ(d[0].w(1, 0), 2);

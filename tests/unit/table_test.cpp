@@ -1,5 +1,6 @@
 #include "dmptk/error.hpp"
 #include "dmptk/table_io.hpp"
+#include "test_tables.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +11,7 @@ using namespace dmptk;
 
 namespace {
 
-Table parse(const std::string& text) {
-  Input in = Input::from_string(text, "in");
-  return read_one_table(in);
-}
+Table parse(const std::string& text) { return test_support::parse_table(text); }
 
 std::string error_of(const std::string& text) {
   try {

@@ -1,29 +1,22 @@
 #include "dmptk/error.hpp"
 #include "dmptk/table_io.hpp"
 #include "dmptk/trajectory.hpp"
+#include "test_tables.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace dmptk;
 
 namespace {
-Table parse(const std::string& text) {
-  Input in = Input::from_string(text, "in");
-  return read_one_table(in);
-}
+using test_support::parse_table;
 std::string error_of(const std::string& text) {
-  try {
-    trajectory_from_table(parse(text));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::error_of(text, [](const Table& t) { trajectory_from_table(t); });
 }
 }  // namespace
 
 TEST(Trajectory, DerivativeColumnsAreMatchedToTheirDofsInAnyOrder) {
   Trajectory tr = trajectory_from_table(
-      parse("# kind=trajectory\n# release=0.5\nydd.b,t,a,yd.b,b,yd.a,ydd.a\n1,0,2,3,4,5,6\n7,1,8,9,10,11,12\n"));
+      parse_table("# kind=trajectory\n# release=0.5\nydd.b,t,a,yd.b,b,yd.a,ydd.a\n1,0,2,3,4,5,6\n7,1,8,9,10,11,12\n"));
   EXPECT_EQ(tr.dofs, (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(tr.t, Eigen::Vector2d(0, 1));
   EXPECT_EQ(tr.y(1, 0), 8);
@@ -37,7 +30,7 @@ TEST(Trajectory, DerivativeColumnsAreMatchedToTheirDofsInAnyOrder) {
 }
 
 TEST(Trajectory, TableRoundTrip) {
-  Trajectory tr = trajectory_from_table(parse("t,x,yd.x\n0,1,2\n0.5,3,4\n"));
+  Trajectory tr = trajectory_from_table(parse_table("t,x,yd.x\n0,1,2\n0.5,3,4\n"));
   Table back = trajectory_to_table(tr);
   EXPECT_EQ(back.meta("kind"), "trajectory");
   EXPECT_EQ(back.columns, (std::vector<std::string>{"t", "x", "yd.x"}));
