@@ -12,6 +12,7 @@ add_library(dmptk SHARED
   src/rollout.cpp
   src/table.cpp
   src/table_io.cpp
+  src/throwing.cpp
   src/tracking.cpp
   src/trajectory.cpp
 )
