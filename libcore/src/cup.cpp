@@ -104,6 +104,7 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
   const Vec start(x[0], z[0]);
   BallState ball{start + Vec(0, -w.anchor_depth - w.rope), Vec::Zero()};
   bool crossed = false;
+  double highest = -std::numeric_limits<double>::infinity();  // of the ball's centre above the rim
   const auto steps = static_cast<long>(std::floor((t[n - 1] - t[0]) / w.step));
   Eigen::Index k = 0;
   Vec cup = start;
@@ -115,21 +116,29 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
     const Vec cup_next = a + u * (b - a);
     const Vec cup_velocity = (b - a) / (t[k + 1] - t[k]);
     const BallState previous = ball;
+    const Vec cup_before = cup;
     ball = cup_step(ball, cup_next, cup_velocity, w);
     cup = cup_next;
     out.closest = std::min(out.closest, (ball.p - (cup + Vec(0, -0.05))).norm());
-    // First descent through the rim height, above the cup's side of the string.
-    if (!crossed && previous.p.y() > cup.y() && ball.p.y() <= cup.y() && ball.v.y() < 0) {
+    // First descent through the rim height, relative to the cup (which may be rising).
+    const Vec rel_before = previous.p - cup_before, rel_now = ball.p - cup;
+    const Vec rel_v = ball.v - cup_velocity;
+    if (!crossed && rel_before.y() > 0 && rel_now.y() <= 0 && rel_v.y() < 0) {
       crossed = true;
-      const double direction = ball.v.x() >= 0 ? 1.0 : -1.0;
-      out.miss = (ball.p.x() - cup.x()) * direction;
+      const double direction = rel_v.x() >= 0 ? 1.0 : -1.0;
+      out.miss = rel_now.x() * direction;
       out.time = now - t[0];
     }
+    highest = std::max(highest, rel_now.y());
     if (trace && i % 10 == 0) trace->push_back({now, cup, ball.p});
   }
   const Vec rel = ball.p - cup;
   out.caught = rel.y() < 0 && rel.y() > -w.bottom_depth && std::abs(rel.x()) < w.rim_half_width - w.wall_radius;
-  if (!crossed) out.time = t[n - 1] - t[0];
+  if (!crossed) {
+    // Never came down through the rim: too short by the height it lacked.
+    out.miss = std::min(highest, 0.0) - w.ball_radius;
+    out.time = t[n - 1] - t[0];
+  }
   return out;
 }
 

@@ -40,8 +40,10 @@ struct CupWorld {
 struct CupOutcome {
   bool caught = false;  // the ball is inside the cup at the end
   // Signed horizontal miss the first time the ball comes down through the rim
-  // height: (x_ball - x_cup) times the sign of the ball's horizontal velocity,
-  // so negative = too short, positive = too long. NaN if it never does.
+  // height (relative to the cup): (x_ball - x_cup) times the sign of the ball's
+  // horizontal velocity relative to the cup, so negative = too short, positive =
+  // too long. If it never rises above the rim: minus the height it lacked
+  // (less the ball's radius), also negative, "too short".
   double miss = 0;
   double closest = 0;  // closest distance of the ball's centre to the cup's centre (0, -0.05), m
   double time = 0;     // time of the rim crossing (or of the end), s from the start
