@@ -70,3 +70,15 @@ TEST(Cup, SlackStringMeansFreeFlightAndWallsStopTheBall) {
   EXPECT_LT(b.p.y(), -w.bottom_depth + w.wall_radius + w.ball_radius + 1e-3);
   EXPECT_LT(std::abs(b.p.x()), w.rim_half_width);
 }
+
+TEST(Cup, AStillCupMissesShortByTheHeightTheBallLacks) {
+  CupWorld w;
+  Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(11, 0, 1), x = Eigen::VectorXd::Zero(11), z = Eigen::VectorXd::Ones(11);
+  std::vector<CupSample> trace;
+  const CupOutcome o = simulate_cup(t, x, z, w, &trace);
+  EXPECT_FALSE(o.caught);
+  EXPECT_NEAR(o.miss, -(w.anchor_depth + w.rope) - w.ball_radius, 1e-12);  // it hangs still
+  EXPECT_NEAR(o.closest, w.anchor_depth + w.rope - 0.05, 1e-12);
+  EXPECT_EQ(o.time, 1.0);
+  EXPECT_EQ(trace.size(), 1000u);  // every 10th step of 1e-4 s
+}
