@@ -1,6 +1,7 @@
 // The simulated world's parts (issue 3 targets: track-ball >= 1,000 fits/s;
 // throw-sim >= 10,000 roll-outs/s needs the flight to cost far less than 100 us).
 #include "dmptk/ballistics.hpp"
+#include "dmptk/cup.hpp"
 #include "dmptk/rng.hpp"
 #include "dmptk/tracking.hpp"
 
@@ -43,6 +44,25 @@ void BM_BallisticFit(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_BallisticFit)->Arg(0)->Arg(1)->Arg(2)->Name("Track/fit")->Unit(benchmark::kMicrosecond);
+
+// A 2.4 s ball-in-a-cup swing at the default 1e-4 s step (24,000 steps).
+void BM_CupSwing(benchmark::State& state) {
+  const int n = 1201;
+  Eigen::VectorXd t(n), x(n), z(n);
+  auto mj = [](double s) {
+    s = std::clamp(s, 0.0, 1.0);
+    return s * s * s * (10 - 15 * s + 6 * s * s);
+  };
+  for (int i = 0; i < n; ++i) {
+    t[i] = i * 0.002;
+    x[i] = -0.44 * mj(t[i] / 0.25) + 0.44 * mj((t[i] - 0.25) / 0.35);
+    z[i] = 0.3 * mj((t[i] - 0.45) / 0.4);
+  }
+  const dmptk::CupWorld world;
+  for (auto _ : state) benchmark::DoNotOptimize(dmptk::simulate_cup(t, x, z, world));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CupSwing)->Name("Cup/swing_2.4s")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -77,8 +77,12 @@ BallState cup_step(const BallState& ball, const Vec& cup, const Vec& cup_velocit
       if (outward > 0) next.v -= outward * out;
     }
   }
-  // The walls: push out of each capsule and reflect the normal relative velocity.
+  // The walls: push out of each capsule and reflect the normal relative velocity
+  // (skipped while the ball is clear of the circle around the whole cup).
   const double reach = w.wall_radius + w.ball_radius;
+  const Vec middle = cup + Vec(0, -0.5 * w.bottom_depth);
+  const double cup_radius = std::hypot(w.rim_half_width, 0.5 * w.bottom_depth);
+  if ((next.p - middle).squaredNorm() > (cup_radius + reach) * (cup_radius + reach)) return next;
   for (const auto& [a, b] : segments(w)) {
     const Vec c = cup + closest_on_segment(next.p - cup, a, b);
     const Vec n = next.p - c;

@@ -60,12 +60,13 @@ TEST(Cup, SlackStringMeansFreeFlightAndWallsStopTheBall) {
   // Ball above the cup, string slack: it falls freely (a parabola) ...
   BallState b{Vector2d(0, 0.2), Vector2d(0.2, 0)};  // 0.308 m from the anchor: slack
   BallState free = b;
-  for (int i = 0; i < 1000; ++i) b = cup_step(b, Vector2d::Zero(), Vector2d::Zero(), w);
-  const double t = 1000 * w.step;
+  const long steps = std::lround(0.1 / w.step);  // 0.1 s of fall, still above the rim
+  for (long i = 0; i < steps; ++i) b = cup_step(b, Vector2d::Zero(), Vector2d::Zero(), w);
+  const double t = static_cast<double>(steps) * w.step;
   EXPECT_NEAR(b.p.x(), free.p.x() + 0.2 * t, 1e-9);
   EXPECT_NEAR(b.p.y(), 0.2 - 0.5 * w.gravity * t * t, 1e-9);
   // ... into the cup, where it comes to rest on the bottom.
-  for (int i = 0; i < 40000; ++i) b = cup_step(b, Vector2d::Zero(), Vector2d::Zero(), w);
+  for (long i = 0; i < std::lround(4.0 / w.step); ++i) b = cup_step(b, Vector2d::Zero(), Vector2d::Zero(), w);
   EXPECT_GT(b.p.y(), -w.bottom_depth);
   EXPECT_LT(b.p.y(), -w.bottom_depth + w.wall_radius + w.ball_radius + 1e-3);
   EXPECT_LT(std::abs(b.p.x()), w.rim_half_width);
@@ -80,5 +81,5 @@ TEST(Cup, AStillCupMissesShortByTheHeightTheBallLacks) {
   EXPECT_NEAR(o.miss, -(w.anchor_depth + w.rope) - w.ball_radius, 1e-12);  // it hangs still
   EXPECT_NEAR(o.closest, w.anchor_depth + w.rope - 0.05, 1e-12);
   EXPECT_EQ(o.time, 1.0);
-  EXPECT_EQ(trace.size(), 1000u);  // every 10th step of 1e-4 s
+  EXPECT_EQ(trace.size(), static_cast<std::size_t>(std::lround(0.1 / w.step)));  // every 10th step
 }

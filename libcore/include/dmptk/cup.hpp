@@ -34,7 +34,7 @@ struct CupWorld {
   double rope = 0.37;
   double restitution = 0.3;  // normal restitution on the cup's walls
   double gravity = standard_gravity;
-  double step = 1e-4;  // s
+  double step = 5e-4;  // s
 };
 
 struct CupOutcome {
