@@ -46,8 +46,8 @@ bool valid_name(std::string_view name);
 // Returns nullopt and sets `why` when it is not one.
 std::optional<double> parse_number(std::string_view text, std::string* why = nullptr);
 
-// Checks what every table must satisfy: valid unique names, finite values,
-// a strictly increasing `t` column. `where_row(i)` names row i for messages.
+// Throws Error at `where` unless the column names are valid and unique. (The
+// readers also check that values are finite and a `t` column strictly increases.)
 void validate_names(const std::vector<std::string>& columns, const std::string& where);
 
 }  // namespace dmptk
