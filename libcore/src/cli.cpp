@@ -126,7 +126,8 @@ int parse_choice(std::string_view option, std::string_view text, const std::vect
   std::string list;
   for (std::size_t i = 0; i < choices.size(); ++i) {
     if (choices[i] == text) return static_cast<int>(i);
-    list += (i ? "|" : "") + std::string(choices[i]);
+    if (i) list += '|';
+    list += choices[i];
   }
   throw_usage(std::string(option) + " must be " + list + ", not '" + std::string(text) + "'");
 }

@@ -103,15 +103,11 @@ void Dmp::check(const std::string& where) const {
         throw_data(where, "forcing_scale=amplitude needs g != y0 (DOF '" + dofs[static_cast<std::size_t>(i)] + "')");
 }
 
-namespace {
-constexpr const char* constant_keys[] = {"kind", "alpha_z", "beta_z", "alpha_x", "basis", "width_scale", "forcing_scale"};
-
-bool is_constant_key(std::string_view key) {
-  for (const char* k : constant_keys)
+bool is_dmp_constant_key(std::string_view key) {
+  for (const char* k : {"kind", "alpha_z", "beta_z", "alpha_x", "basis", "width_scale", "forcing_scale"})
     if (key == k) return true;
   return false;
 }
-}  // namespace
 
 Table dmps_to_table(const std::vector<Dmp>& dmps) {
   if (dmps.empty()) throw_data("", "internal: no DMP to write");
@@ -127,7 +123,7 @@ Table dmps_to_table(const std::vector<Dmp>& dmps) {
   table.set_meta("width_scale", first.constants.width_scale);
   table.set_meta("forcing_scale", to_string(first.constants.forcing_scale));
   for (const auto& [k, v] : first.extra_metadata)
-    if (!is_constant_key(k)) table.set_meta(k, v);
+    if (!is_dmp_constant_key(k)) table.set_meta(k, v);
   table.columns.push_back("tau");
   auto named = [](std::string prefix, const std::string& dof) { return prefix.append(".").append(dof); };
   for (const auto& dof : first.dofs) table.columns.push_back(named("y0", dof));
@@ -226,7 +222,7 @@ std::vector<Dmp> dmps_from_table(const Table& table) {
 
   std::vector<std::pair<std::string, std::string>> extra;
   for (const auto& kv : table.metadata)
-    if (!is_constant_key(kv.first)) extra.push_back(kv);
+    if (!is_dmp_constant_key(kv.first)) extra.push_back(kv);
 
   std::vector<Dmp> out;
   const auto d = static_cast<Eigen::Index>(dofs.size());

@@ -127,8 +127,7 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
   s.col(1).tail(demo.samples() - measured).array() -= 1.0;
   // Row-major copy so that each residual sees its contiguous row.
   const RowMatrix rows = s;
-  Eigen::MatrixXd sts = s.rightCols(n).transpose() * s.rightCols(n);
-  const double lambda = options.ridge * sts.trace() / n;
+  const double lambda = options.ridge * s.rightCols(n).squaredNorm() / n;  // trace of S^T S
   for (int d = 0; d < dmp.dof_count(); ++d) {
     Eigen::VectorXd p(size);
     p[0] = dmp.y0[d];
@@ -176,10 +175,10 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
   }
 }
 
+// Metadata that must not become a theta column: the dmp table's own keys and names.
 bool reserved_parameter(const std::string& key) {
-  static const char* reserved[] = {"kind", "alpha_z", "beta_z", "alpha_x", "basis", "width_scale",
-                                   "forcing_scale", "fit", "sample_dt", "tau", "t"};
-  for (const char* r : reserved)
+  if (is_dmp_constant_key(key)) return true;
+  for (const char* r : {"fit", "sample_dt", "tau", "t"})
     if (key == r) return true;
   return key.starts_with("y0.") || key.starts_with("g.") || (key.size() > 1 && key[0] == 'w' && std::isdigit(static_cast<unsigned char>(key[1])));
 }
@@ -307,8 +306,13 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
   }
   dmp.w = v * amplitude.cwiseInverse().asDiagonal();
   if (!dmp.w.allFinite()) throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");
-  if (options.method == FitMethod::ceres)
-    fit_trajectory_space(with_rest_tail(demo, options.differentiator, options.rest_tail), samples, options, dmp, amplitude);
+  if (options.method == FitMethod::ceres) {
+    Trajectory differentiated = demo;  // with the derivatives above, so they are not computed again
+    differentiated.yd = yd;
+    differentiated.ydd = ydd;
+    fit_trajectory_space(with_rest_tail(differentiated, options.differentiator, options.rest_tail), samples, options,
+                         dmp, amplitude);
+  }
 
   for (const auto& [key, value] : demo.metadata) {
     if (reserved_parameter(key)) continue;

@@ -236,12 +236,7 @@ Output::~Output() {
 void Output::write(std::string_view text) {
   if (buffer_.size() + text.size() > buffer_.capacity()) drain();
   if (text.size() >= buffer_.capacity()) {
-    if (memory_) {
-      text_.append(text);
-      return;
-    }
-    buffer_.insert(buffer_.end(), text.begin(), text.end());
-    drain();
+    emit(text.data(), text.size());  // large blocks (binary data) bypass the buffer
     return;
   }
   buffer_.insert(buffer_.end(), text.begin(), text.end());
@@ -257,24 +252,28 @@ void Output::number(double value) {
 
 void Output::drain() {
   if (buffer_.empty()) return;
+  // Emptied also when emit throws, so that no byte is written twice.
+  struct Empty {
+    std::vector<char>& buffer;
+    ~Empty() { buffer.clear(); }
+  } empty{buffer_};
+  emit(buffer_.data(), buffer_.size());
+}
+
+void Output::emit(const char* p, std::size_t left) {
   if (memory_) {
-    text_.append(buffer_.data(), buffer_.size());
-    buffer_.clear();
+    text_.append(p, left);
     return;
   }
-  const char* p = buffer_.data();
-  std::size_t left = buffer_.size();
   while (left > 0) {
     ssize_t n = ::write(fd_, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      buffer_.clear();
       throw_data(name_, "write error: " + errno_text());
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  buffer_.clear();
 }
 
 void Output::flush() { drain(); }

@@ -86,24 +86,20 @@ std::optional<double> parse_number(std::string_view text, std::string* why) {
     if (why) *why = std::move(reason);
     return std::nullopt;
   };
+  double value = 0;
+  if (read_number(text.data(), text.data() + text.size(), value)) return value;
+  // Not a number: find out why, for the message.
   std::string_view s = text;
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   if (s.empty()) return fail("empty field where a number is expected");
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  if (*first == '+') {
-    ++first;
-    if (first != last && (*first == '+' || *first == '-')) return fail(printable(s) + " is not a number");
-  }
-  double value = 0;
-  auto [ptr, ec] = std::from_chars(first, last, value);
-  const std::string shown = printable(s);
-  if (ec == std::errc::result_out_of_range) return fail(shown + " is out of the range of a double");
-  if (ec != std::errc() || ptr != last) return fail(shown + " is not a number");
-  if (std::isnan(value)) return fail("NaN is not allowed");
-  if (std::isinf(value)) return fail("infinity is not allowed");
-  return value;
+  const char* first = s.data() + (s.front() == '+' ? 1 : 0);
+  const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), value);
+  if (s.front() == '+' && s.size() > 1 && (s[1] == '+' || s[1] == '-')) return fail(printable(s) + " is not a number");
+  if (ec == std::errc::result_out_of_range) return fail(printable(s) + " is out of the range of a double");
+  if (ec == std::errc() && ptr == s.data() + s.size() && std::isnan(value)) return fail("NaN is not allowed");
+  if (ec == std::errc() && ptr == s.data() + s.size() && std::isinf(value)) return fail("infinity is not allowed");
+  return fail(printable(s) + " is not a number");
 }
 
 void validate_names(const std::vector<std::string>& columns, const std::string& where) {

@@ -109,14 +109,8 @@ Table read_text_table(Input& in) {
       const char* q = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
       if (q == nullptr) q = end;
       if (q == end && j + 1 < ncols) wrong_field_count(in, line, ncols);
-      const char* a = p;
-      while (a < q && (*a == ' ' || *a == '\t')) ++a;
-      if (a < q && *a == '+' && a + 1 < q && a[1] != '-' && a[1] != '+') ++a;
       double v = 0;
-      auto [ptr, ec] = std::from_chars(a, q, v);
-      while (ptr < q && (*ptr == ' ' || *ptr == '\t')) ++ptr;
-      if (ec != std::errc() || ptr != q || a == q || !std::isfinite(v))
-        bad_field(in, table, j, std::string_view(p, static_cast<std::size_t>(q - p)));
+      if (!read_number(p, q, v)) bad_field(in, table, j, std::string_view(p, static_cast<std::size_t>(q - p)));
       if (static_cast<Eigen::Index>(j) == t_col) {
         if (rows > 0 && !(v > previous_t))
           throw_data(in.location(), "t is not increasing (" + format_number(v) + " after " +

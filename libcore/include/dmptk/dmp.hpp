@@ -95,4 +95,7 @@ std::vector<Dmp> dmps_from_table(const Table& table);
 
 const char* to_string(ForcingScale scale);
 
+// kind and the constants: the metadata keys a dmp table gives a meaning of its own.
+bool is_dmp_constant_key(std::string_view key);
+
 }  // namespace dmptk

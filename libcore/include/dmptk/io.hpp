@@ -88,7 +88,8 @@ class Output {
 
  private:
   Output(int fd, std::string name, std::string temp, std::string target, bool to_memory);
-  void drain();  // flush() without the flush of the descriptor's peer
+  void drain();                           // writes out and empties the buffer
+  void emit(const char* data, std::size_t size);  // to the descriptor, or to text_
   void close_and_discard() noexcept;
 
   int fd_ = -1;

@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include <charconv>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,8 +44,19 @@ struct Table {
 // [A-Za-z_][A-Za-z0-9_.]*  (column names and metadata keys)
 bool valid_name(std::string_view name);
 
-// Parses a whole string as a finite double (C locale, optional leading '+').
-// Returns nullopt and sets `why` when it is not one.
+// The number grammar of every table and option: blanks (space, tab) around, one
+// optional '+' not followed by a sign, then what std::from_chars reads (C locale),
+// the whole field, finite. The fast form for the readers' inner loop.
+inline bool read_number(const char* first, const char* last, double& value) noexcept {
+  while (first < last && (*first == ' ' || *first == '\t')) ++first;
+  while (last > first && (last[-1] == ' ' || last[-1] == '\t')) --last;
+  if (first < last && *first == '+' && last - first > 1 && first[1] != '-' && first[1] != '+') ++first;
+  if (first == last) return false;
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  return ec == std::errc() && ptr == last && std::isfinite(value);
+}
+
+// The same, and when the text is not a number, why (for messages).
 std::optional<double> parse_number(std::string_view text, std::string* why = nullptr);
 
 // Throws Error at `where` unless the column names are valid and unique. (The
