@@ -1,5 +1,6 @@
 add_library(dmptk SHARED
   src/ballistics.cpp
+  src/camera.cpp
   src/cli.cpp
   src/cup.cpp
   src/differentiate.cpp
@@ -12,6 +13,7 @@ add_library(dmptk SHARED
   src/rollout.cpp
   src/table.cpp
   src/table_io.cpp
+  src/throw_plan.cpp
   src/throwing.cpp
   src/tracking.cpp
   src/trajectory.cpp
@@ -22,7 +24,8 @@ target_include_directories(dmptk PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(dmptk PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres ${urdfdom_LIBRARIES})
 target_include_directories(dmptk SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_compile_definitions(dmptk PRIVATE DMPTK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(dmptk PRIVATE DMPTK_VERSION="${PROJECT_VERSION}"
+  DMPTK_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 set_target_properties(dmptk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 # Keep Ceres' (static) symbols out of libdmptk's dynamic symbol table, and drop
 # unneeded shared libraries: a tool's start-up is mostly the dynamic loader's work.

@@ -2,10 +2,17 @@
 
 #include "dmptk/table.hpp"
 
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <getopt.h>
 #include <iostream>
 #include <new>
+
+#ifndef DMPTK_SOURCE_DATA_DIR
+#define DMPTK_SOURCE_DATA_DIR ""
+#endif
 
 #ifndef DMPTK_VERSION
 #define DMPTK_VERSION "unknown"
@@ -122,6 +129,67 @@ std::vector<std::pair<std::string, double>> parse_assignments(std::string_view o
   return out;
 }
 
+namespace {
+std::vector<std::string_view> split_commas(std::string_view text) {
+  std::vector<std::string_view> items;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (comma == std::string_view::npos) return items;
+    start = comma + 1;
+  }
+}
+}  // namespace
+
+std::vector<double> parse_numbers(std::string_view option, std::string_view text, std::size_t min_count,
+                                  std::size_t max_count) {
+  std::vector<double> out;
+  for (std::string_view item : split_commas(text)) out.push_back(parse_double(option, item));
+  if (out.size() < min_count || out.size() > max_count) {
+    std::string counts = min_count == max_count ? std::to_string(min_count)
+                                                : std::to_string(min_count) + " to " + std::to_string(max_count);
+    throw_usage(std::string(option) + " takes " + counts + " comma-separated numbers, not '" + std::string(text) + "'");
+  }
+  return out;
+}
+
+double parse_probability(std::string_view option, std::string_view text) {
+  const double p = parse_double(option, text);
+  if (!(p >= 0 && p <= 1)) throw_usage(std::string(option) + " must be a probability from 0 to 1, not " + std::string(text));
+  return p;
+}
+
+std::uint64_t parse_seed(std::string_view option, std::string_view text) {
+  std::uint64_t value = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
+    throw_usage(std::string(option) + " must be a whole number from 0 to 18446744073709551615, not '" +
+                std::string(text) + "'");
+  return value;
+}
+
+std::vector<std::string> parse_names(std::string_view option, std::string_view text) {
+  std::vector<std::string> out;
+  for (std::string_view item : split_commas(text)) {
+    if (!valid_name(item)) throw_usage(std::string(option) + ": '" + std::string(item) + "' is not a valid name");
+    out.emplace_back(item);
+  }
+  return out;
+}
+
+Ball parse_ball(std::string_view option, std::string_view text) {
+  Ball ball;
+  for (const auto& [key, value] : parse_assignments(option, text)) {
+    if (!(value > 0)) throw_usage(std::string(option) + ": " + key + " must be positive");
+    if (key == "mass") ball.mass = value;
+    else if (key == "diameter") ball.diameter = value;
+    else if (key == "cd") ball.drag_coefficient = value;
+    else if (key == "rho") ball.air_density = value;
+    else throw_usage(std::string(option) + ": unknown key '" + key + "' (mass, diameter, cd, rho)");
+  }
+  return ball;
+}
+
 int parse_choice(std::string_view option, std::string_view text, const std::vector<std::string_view>& choices) {
   std::string list;
   for (std::size_t i = 0; i < choices.size(); ++i) {
@@ -144,6 +212,23 @@ void at(const std::string& where, const std::function<void()>& body) {
 std::string single_input(int argc, char** argv, int optind) {
   if (argc - optind > 1) throw_usage("only one input FILE may be given");
   return optind < argc ? argv[optind] : "-";
+}
+
+std::string data_file(std::string_view relative) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> roots;
+  if (const char* dir = std::getenv("DMPTK_DATA_DIR"); dir && *dir) roots.emplace_back(dir);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) roots.push_back(exe.parent_path().parent_path() / "share" / "dmptk");
+  if (*DMPTK_SOURCE_DATA_DIR) roots.emplace_back(DMPTK_SOURCE_DATA_DIR);
+  std::string tried;
+  for (const fs::path& root : roots) {
+    const fs::path candidate = root / relative;
+    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    tried += (tried.empty() ? "" : ", ") + root.string();
+  }
+  throw_data("", "cannot find the data file " + std::string(relative) + " (looked in " + tried + "; set DMPTK_DATA_DIR)");
 }
 
 }  // namespace dmptk::cli

@@ -2,6 +2,7 @@
 
 #include "dmptk/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -109,6 +110,7 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
   BallState ball{start + Vec(0, -w.anchor_depth - w.rope), Vec::Zero()};
   bool crossed = false;
   double highest = -std::numeric_limits<double>::infinity();  // of the ball's centre above the rim
+  double approach = 1;  // sign of the ball's horizontal velocity (relative to the cup) at its highest
   const auto steps = static_cast<long>(std::floor((t[n - 1] - t[0]) / w.step));
   Eigen::Index k = 0;
   Vec cup = start;
@@ -129,11 +131,15 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
     const Vec rel_v = ball.v - cup_velocity;
     if (!crossed && rel_before.y() > 0 && rel_now.y() <= 0 && rel_v.y() < 0) {
       crossed = true;
-      const double direction = rel_v.x() >= 0 ? 1.0 : -1.0;
-      out.miss = rel_now.x() * direction;
+      // The direction of approach, not of the crossing: a ball that bounced back
+      // off the near wall is still short.
+      out.miss = rel_now.x() * approach;
       out.time = now - t[0];
     }
-    highest = std::max(highest, rel_now.y());
+    if (rel_now.y() > highest) {
+      highest = rel_now.y();
+      approach = rel_v.x() >= 0 ? 1.0 : -1.0;
+    }
     if (trace && i % 10 == 0) trace->push_back({now, cup, ball.p});
   }
   const Vec rel = ball.p - cup;
@@ -144,6 +150,26 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
     out.time = t[n - 1] - t[0];
   }
   return out;
+}
+
+Trajectory cup_swing(const CupSwing& swing) {
+  auto min_jerk = [](double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * u * (10 - 15 * u + 6 * u * u);
+  };
+  const auto steps = static_cast<Eigen::Index>(std::llround(swing.duration / swing.sample_dt));
+  Trajectory tr;
+  tr.dofs = {"x", "z"};
+  tr.t.resize(steps + 1);
+  tr.y.resize(steps + 1, 2);
+  for (Eigen::Index i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) * swing.sample_dt;
+    const double forward = min_jerk((t - swing.back_time) / swing.forward_time);
+    tr.t[i] = t;
+    tr.y(i, 0) = -swing.back * min_jerk(t / swing.back_time) + (swing.back + swing.forward) * forward;
+    tr.y(i, 1) = swing.lift * forward;
+  }
+  return tr;
 }
 
 }  // namespace dmptk

@@ -6,6 +6,8 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -117,7 +119,7 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
 
 Chain Chain::load(const std::string& path, const std::string& tip) {
   std::ifstream in(path);
-  if (!in) throw_data(path, "cannot open the URDF");
+  if (!in) throw_data(path, std::string("cannot open the URDF: ") + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
   return from_urdf(text.str(), path, tip);

@@ -68,6 +68,10 @@ ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& tr, const Thro
     q[j] = (2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * v0 + (3 * u2 - 2 * u3) * y1 + (u3 - u2) * v1;
     qd[j] = ((6 * u2 - 6 * u) * (y0 - y1) + (3 * u2 - 4 * u + 1) * v0 + (3 * u2 - 2 * u) * v1) / h;
   }
+  if (o.joint_offset.size() == dof)
+    q += o.joint_offset;
+  else if (o.joint_offset.size() != 0)
+    throw_usage("the joint offset has " + std::to_string(o.joint_offset.size()) + " values for " + std::to_string(dof) + " joints");
   out.release_time = t_release - tr.t[0];
   out.release_position = chain.forward(q).translation();
   out.release_velocity = chain.jacobian(q).topRows<3>() * qd;

@@ -35,7 +35,29 @@ class ObservationResidual final : public ceres::SizedCostFunction<3, 6> {
   Eigen::Vector3d target_;
 };
 
+// The same with drag: the flight integrated over s from [p0, v0].
+struct DragObservationResidual {
+  double s;
+  Eigen::Vector3d observed;
+  FlightOptions flight;
+  bool operator()(const double* p, double* r) const {
+    Eigen::Vector3d at, v;
+    flight_state(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(p[3], p[4], p[5]), s, flight, at, v);
+    for (int i = 0; i < 3; ++i) r[i] = at[i] - observed[i];
+    return true;
+  }
+};
+
 }  // namespace
+
+FlightOptions TrackOptions::flight() const {
+  FlightOptions f;
+  f.drag = drag;
+  f.ball = ball;
+  f.gravity = gravity;
+  f.step = step;
+  return f;
+}
 
 BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz, const TrackOptions& o) {
   const Eigen::Index n = t.size();
@@ -59,17 +81,26 @@ BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
     p[i] = coefficients(0, i);
     p[3 + i] = coefficients(1, i);
   }
-  if (o.loss != RobustLoss::none) {
+  if (o.loss != RobustLoss::none || o.drag) {
     ceres::Problem::Options problem_options;
     problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(problem_options);
+    const FlightOptions flight = o.flight();
+    auto add_observations = [&](ceres::Problem& problem, ceres::LossFunction* loss) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double s = t[i] - fit.t0;
+        const Eigen::Vector3d observed = xyz.row(i).transpose();
+        ceres::CostFunction* cost;
+        if (o.drag)
+          cost = new ceres::NumericDiffCostFunction<DragObservationResidual, ceres::CENTRAL, 3, 6>(
+              new DragObservationResidual{s, observed, flight});
+        else
+          cost = new ObservationResidual(s, observed, o.gravity);
+        problem.AddResidualBlock(cost, loss, p);
+      }
+    };
     // Huber from least squares; Cauchy (not convex) from the Huber solution.
     ceres::HuberLoss huber(o.loss_scale);
     ceres::CauchyLoss cauchy(o.loss_scale);
-    std::vector<ceres::ResidualBlockId> blocks;
-    for (Eigen::Index i = 0; i < n; ++i)
-      blocks.push_back(problem.AddResidualBlock(new ObservationResidual(t[i] - fit.t0, xyz.row(i).transpose(), o.gravity),
-                                                &huber, p));
     ceres::Solver::Options solver;
     solver.linear_solver_type = ceres::DENSE_QR;
     solver.max_num_iterations = o.max_iterations;
@@ -78,12 +109,14 @@ BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
     solver.parameter_tolerance = 1e-14;
     solver.num_threads = 1;
     ceres::Solver::Summary summary;
-    ceres::Solve(solver, &problem, &summary);
-    if (o.loss == RobustLoss::cauchy) {
-      // The same blocks with the other loss: rebuild (Ceres keeps a loss per block).
+    {
+      ceres::Problem problem(problem_options);
+      add_observations(problem, o.loss == RobustLoss::none ? nullptr : &huber);
+      ceres::Solve(solver, &problem, &summary);
+    }
+    if (o.loss == RobustLoss::cauchy) {  // (Ceres keeps a loss per block: a second problem)
       ceres::Problem second(problem_options);
-      for (Eigen::Index i = 0; i < n; ++i)
-        second.AddResidualBlock(new ObservationResidual(t[i] - fit.t0, xyz.row(i).transpose(), o.gravity), &cauchy, p);
+      add_observations(second, &cauchy);
       ceres::Solve(solver, &second, &summary);
     }
     if (!summary.IsSolutionUsable()) throw_data("", "the robust ballistic fit failed: " + summary.message);
@@ -91,9 +124,10 @@ BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
   fit.p0 = Eigen::Vector3d(p[0], p[1], p[2]);
   fit.v0 = Eigen::Vector3d(p[3], p[4], p[5]);
   double sum = 0;
+  const FlightOptions flight = o.flight();
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double s = t[i] - fit.t0;
-    const Eigen::Vector3d model = fit.p0 + fit.v0 * s + Eigen::Vector3d(0, 0, -0.5 * o.gravity * s * s);
+    Eigen::Vector3d model, velocity;
+    flight_state(fit.p0, fit.v0, t[i] - fit.t0, flight, model, velocity);
     const double r = (model - xyz.row(i).transpose()).norm();
     if (r <= 3 * o.loss_scale) {
       ++fit.inliers;

@@ -2,10 +2,12 @@
 // one line on stderr and an exit status, and option-value parsing.
 #pragma once
 
+#include "dmptk/ballistics.hpp"
 #include "dmptk/error.hpp"
 
 #include <getopt.h>
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -36,11 +38,27 @@ double parse_positive(std::string_view option, std::string_view text);
 int parse_int(std::string_view option, std::string_view text, int min, int max);
 // "name=value[,name=value...]"; names must be valid column names.
 std::vector<std::pair<std::string, double>> parse_assignments(std::string_view option, std::string_view text);
+// "V[,V...]": between min_count and max_count numbers.
+std::vector<double> parse_numbers(std::string_view option, std::string_view text, std::size_t min_count,
+                                  std::size_t max_count);
+// A probability, from 0 to 1.
+double parse_probability(std::string_view option, std::string_view text);
+// A --seed: a whole number from 0 to 2^64 - 1.
+std::uint64_t parse_seed(std::string_view option, std::string_view text);
+// "A[,B...]": names, each valid.
+std::vector<std::string> parse_names(std::string_view option, std::string_view text);
+// "mass=M,diameter=D,cd=C,rho=R" (any of them): the ball and air of a flight.
+Ball parse_ball(std::string_view option, std::string_view text);
 // One of `choices`; returns its index.
 int parse_choice(std::string_view option, std::string_view text, const std::vector<std::string_view>& choices);
 
 // Re-throws an error raised without a location as one at `where`.
 void at(const std::string& where, const std::function<void()>& body);
+
+// A file shipped with dmptk (e.g. "robots/pa10.urdf"): looked for under
+// $DMPTK_DATA_DIR, then <tool's directory>/../share/dmptk (an installation),
+// then the source tree's data/ (a build). Throws a usage error when absent.
+std::string data_file(std::string_view relative);
 
 // Only one positional FILE is allowed; returns it, or "-".
 std::string single_input(int argc, char** argv, int optind);

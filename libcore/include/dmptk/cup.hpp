@@ -16,6 +16,7 @@
 #pragma once
 
 #include "dmptk/ballistics.hpp"
+#include "dmptk/trajectory.hpp"
 
 #include <Eigen/Core>
 
@@ -41,8 +42,9 @@ struct CupOutcome {
   bool caught = false;  // the ball is inside the cup at the end
   // Signed horizontal miss the first time the ball comes down through the rim
   // height (relative to the cup): (x_ball - x_cup) times the sign of the ball's
-  // horizontal velocity relative to the cup, so negative = too short, positive =
-  // too long. If it never rises above the rim: minus the height it lacked
+  // horizontal velocity relative to the cup at its highest point (the direction
+  // it came from, even if it bounced off a wall since), so negative = too
+  // short, positive = too long. If it never rises above the rim: minus the height it lacked
   // (less the ball's radius), also negative, "too short".
   double miss = 0;
   double closest = 0;  // closest distance of the ball's centre to the cup's centre (0, -0.05), m
@@ -58,6 +60,21 @@ struct CupSample {
 // trajectory (rim centre), sampled; it is interpolated linearly between samples.
 CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, const Eigen::VectorXd& z,
                         const CupWorld& world, std::vector<CupSample>* trace = nullptr);
+
+// The demonstration swings of the paper's Fig. 5a/5b, one family: the cup
+// draws back by `back` (m, -x) in back_time, then moves forward to +forward
+// and up by lift in forward_time (both minimum-jerk), and holds until
+// duration. The ball swings up over the cup and falls short or long of it;
+// x is linear in `back`, so the mean of two swings is the swing of the mean.
+struct CupSwing {
+  double back = 0.19;  // m
+  double back_time = 0.25, forward = 0.2, forward_time = 0.3, lift = 0.3, duration = 1.6;  // s and m
+  double sample_dt = 0.002;  // s
+};
+inline constexpr double cup_swing_short = 0.18;  // back (m) of the swing that falls short
+inline constexpr double cup_swing_long = 0.20;   // and of the one that goes long
+// Columns t, x, z.
+Trajectory cup_swing(const CupSwing& swing);
 
 // One free step of the ball (exposed for tests): the state after `step` seconds
 // with the cup held at `cup` and moving at `cup_velocity`.

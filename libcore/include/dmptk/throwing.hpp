@@ -19,6 +19,9 @@ struct ThrowOptions {
   FlightOptions flight;
   double release = -1;      // fraction of the duration; < 0: the trajectory's `release` metadata
   Eigen::VectorXd posture;  // joints the trajectory does not move (size dof, or empty for zeros)
+  // Execution error added to every joint's position (size dof, or empty): the
+  // robot's repeatability. The limits are checked on the commanded motion.
+  Eigen::VectorXd joint_offset;
 };
 
 struct ThrowOutcome {

@@ -1,6 +1,6 @@
 // Estimating a ball's flight from camera observations: a robust ballistic fit.
 //
-// Model (no drag): p(t) = p0 + v0 (t - t0) - g/2 (t - t0)^2 z, with t0 the first
+// Model (no drag, the default): p(t) = p0 + v0 (t - t0) - g/2 (t - t0)^2 z, with t0 the first
 // observation time. It is linear in (p0, v0): a plain least-squares solution
 // starts a Ceres fit with a robust loss on each observation's 3-D residual, so
 // that gross outliers (wrong blobs, reflections) do not pull the estimate.
@@ -17,7 +17,13 @@ struct TrackOptions {
   RobustLoss loss = RobustLoss::huber;
   double loss_scale = 0.01;  // m: residuals beyond it count as outliers (Huber: linear; Cauchy: fading)
   double gravity = standard_gravity;
+  // With drag, the model is throw-sim's flight with quadratic drag (integrated
+  // by RK4 at `step`), fitted by Ceres from the drag-free solution.
+  bool drag = false;
+  Ball ball;
+  double step = 1e-3;
   int max_iterations = 50;
+  FlightOptions flight() const;
 };
 
 struct BallisticFit {

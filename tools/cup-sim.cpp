@@ -1,0 +1,124 @@
+// cup-sim: the ball-in-a-cup environment (DESIGN §5, §7). Cup trajectories
+// (t,x,z) in, one outcome row per trajectory out; --plan writes the paper's
+// two demonstration swings instead.
+#include "dmptk/cli.hpp"
+#include "dmptk/cup.hpp"
+#include "dmptk/table_io.hpp"
+
+#include <getopt.h>
+
+#include <cstdio>
+
+namespace {
+
+const char* help = R"(Usage: cup-sim [OPTIONS] [FILE]
+       cup-sim --plan short|long [OPTIONS]
+Swing a ball on a string into a cup that follows each trajectory (columns
+t,x,z: the rim's centre in a vertical plane, m) of FILE or standard input, and
+write one outcome row per trajectory, flushed as soon as it is known: caught,
+the signed horizontal miss where the ball comes down through the rim height
+(negative: too short, positive: too long), the closest approach to the cup's
+centre and the time of the miss.
+
+  -L, --rope L             string length in m (default 0.37)
+      --restitution E      of the ball on the cup's walls (default 0.3)
+      --step H             integration step in s (default 0.0005)
+      --trace FILE         also write the ball's path, one table per trajectory
+                           (t, cup.x, cup.z, ball.x, ball.z every 5 ms), to FILE
+      --plan SWING         write a demonstration swing instead: short or long
+                           (the same strategy, falling short or going long)
+  -o, --output FILE        write to FILE (atomically) instead of standard output
+      --binary             write binary tables (--plan)
+  -q, --quiet              (accepted for symmetry; cup-sim prints nothing else)
+  -h, --help               show this help and exit
+  -V, --version            show the version and exit
+
+See cup-sim(1) and dmptk-table(5).
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return dmptk::cli::run("cup-sim", [&] {
+    using namespace dmptk;
+    CupWorld world;
+    std::string output = "-", trace_path;
+    int plan = -1;
+    TableFormat format = TableFormat::text;
+    enum { restitution = 256, step, trace, plan_opt, binary };
+    const option longs[] = {
+        {"rope", required_argument, nullptr, 'L'},          {"restitution", required_argument, nullptr, restitution},
+        {"step", required_argument, nullptr, step},         {"trace", required_argument, nullptr, trace},
+        {"plan", required_argument, nullptr, plan_opt},     {"output", required_argument, nullptr, 'o'},
+        {"binary", no_argument, nullptr, binary},           {"quiet", no_argument, nullptr, 'q'},
+        {"help", no_argument, nullptr, 'h'},                {"version", no_argument, nullptr, 'V'},
+        {nullptr, 0, nullptr, 0}};
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, ":L:o:qhV", longs, nullptr)) != -1;) {
+      switch (c) {
+        case 'L': world.rope = cli::parse_positive("--rope", optarg); break;
+        case restitution: world.restitution = cli::parse_probability("--restitution", optarg); break;
+        case step:
+          world.step = cli::parse_positive("--step", optarg);
+          if (world.step > 0.01) throw_usage("--step must be at most 0.01 s");
+          break;
+        case trace: trace_path = cli::output_path(optarg); break;
+        case plan_opt: plan = cli::parse_choice("--plan", optarg, {"short", "long"}); break;
+        case 'o': output = cli::output_path(optarg); break;
+        case binary: format = TableFormat::binary; break;
+        case 'q': break;
+        case 'h': std::fputs(help, stdout); return 0;
+        case 'V': cli::print_version(); return 0;
+        default: cli::bad_option(c, argv, longs);
+      }
+    }
+    if (plan >= 0) {
+      if (optind < argc || !trace_path.empty()) throw_usage("--plan reads no input; it does not go with a FILE or --trace");
+      CupSwing swing;
+      swing.back = plan == 0 ? cup_swing_short : cup_swing_long;
+      Table table = trajectory_to_table(cup_swing(swing));
+      table.notes.push_back(std::string("the ") + (plan == 0 ? "short" : "long") +
+                            " demonstration swing of cup-sim(1): back " + format_number(swing.back) + " m");
+      Output out = Output::open(output);
+      write_table(out, table, format);
+      out.commit();
+      return 0;
+    }
+    Input in = Input::open(cli::single_input(argc, argv, optind));
+    Output out = Output::open(output);
+    std::optional<Output> trace_out;
+    if (!trace_path.empty()) trace_out.emplace(Output::open(trace_path));
+    RowWriter rows(out, {{"kind", "cup-outcome"}}, {"caught", "miss", "closest", "time"});
+    long count = 0;
+    std::vector<CupSample> path;
+    while (std::optional<Table> table = read_table(in)) {
+      CupOutcome outcome;
+      path.clear();
+      cli::at(table->origin, [&] {
+        table->expect_kind("trajectory");
+        const Eigen::Index ct = table->require_column("t"), cx = table->require_column("x"),
+                           cz = table->require_column("z");
+        outcome = simulate_cup(table->data.col(ct), table->data.col(cx), table->data.col(cz), world,
+                               trace_out ? &path : nullptr);
+      });
+      const double row[] = {outcome.caught ? 1.0 : 0.0, outcome.miss, outcome.closest, outcome.time};
+      rows.write_row(row);
+      out.flush();
+      if (trace_out) {
+        Table tr;
+        tr.set_meta("kind", "cup-trace");
+        tr.columns = {"t", "cup.x", "cup.z", "ball.x", "ball.z"};
+        tr.data.resize(static_cast<Eigen::Index>(path.size()), 5);
+        for (std::size_t i = 0; i < path.size(); ++i)
+          tr.data.row(static_cast<Eigen::Index>(i)) << path[i].t, path[i].cup.x(), path[i].cup.y(), path[i].ball.x(),
+              path[i].ball.y();
+        write_table(*trace_out, tr);
+      }
+      ++count;
+    }
+    if (count == 0) throw_data(in.name(), "no trajectory table in the input");
+    if (trace_out) trace_out->commit();
+    out.commit();
+    return 0;
+  });
+}

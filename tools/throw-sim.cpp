@@ -1,0 +1,230 @@
+// throw-sim: the throwing environment (DESIGN §5, §7). Trajectory tables in,
+// one outcome row (or one observation table) per trajectory out; --plan
+// writes throwing trajectories instead.
+#include "dmptk/camera.hpp"
+#include "dmptk/cli.hpp"
+#include "dmptk/rng.hpp"
+#include "dmptk/table_io.hpp"
+#include "dmptk/throw_plan.hpp"
+#include "dmptk/throwing.hpp"
+
+#include <getopt.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+const char* help = R"(Usage: throw-sim [OPTIONS] [FILE]
+       throw-sim --plan X,Y[,ANGLE] [--plan ...] [OPTIONS]
+Throw a ball with each joint trajectory of FILE or standard input and write
+one outcome row per trajectory, flushed as soon as it is known: where the
+ball comes down through the target plane, its inclination there, the flight
+time, the release state and the worst joint-limit excess.
+
+World:
+  -r, --robot URDF         robot model (default: the shipped PA-10, pa10.urdf)
+      --tip LINK           the link that holds the ball (default: the chain's leaf)
+  -p, --posture J=V[,...]  angle of joints the trajectory does not move (default 0)
+  -R, --release F          release at fraction F of each trajectory's duration
+                           (default: the trajectory's release metadata)
+      --drag               quadratic air drag (default: gravity only)
+      --ball K=V[,...]     ball and air: mass (kg, 0.058), diameter (m, 0.066),
+                           cd (0.5), rho (air density, kg/m^3, 1.204)
+      --plane Z            height of the target plane in m (default 0, the floor)
+      --repeatability S    execution noise: each joint's position is off by a
+                           normal error of S rad, drawn per trajectory
+Camera (instead of the outcome, write each flight as an observation table):
+      --camera HZ          frame rate of the camera
+      --noise S            standard deviation of each coordinate, m (default 0)
+      --dropout P          probability that a frame is missing (default 0)
+      --outliers P         probability that an observation is a wrong blob,
+                           anywhere within 0.5 m of the ball (default 0)
+      --seed N             seed of all random numbers (default 1)
+Planning (write throwing trajectories that hit the targets; no input read):
+      --plan X,Y[,ANGLE]   target on the plane, and inclination in rad there
+      --joints A,B,C       yaw, shoulder and elbow joints (default s1,s2,e1)
+      --swing-time T       duration of the throw in s (default 0.5)
+      --release-pitch PHI  shoulder and elbow angle at release, rad (default -0.3)
+      --elbow-ratio K      elbow speed over shoulder speed (default 1)
+      --dt DT              sample interval of planned trajectories (default 0.002)
+Output:
+  -o, --output FILE        write to FILE (atomically) instead of standard output
+      --binary             write binary tables (--plan, --camera)
+  -q, --quiet              print no notes on standard error
+  -h, --help               show this help and exit
+  -V, --version            show the version and exit
+
+Angles are in radians; lengths in metres. See throw-sim(1) and dmptk-table(5).
+)";
+
+const std::vector<std::string> outcome_columns = {
+    "landed",     "x",          "y",          "angle",      "t_flight",       "t_land",        "t_release",
+    "release.x",  "release.y",  "release.z",  "release.vx", "release.vy",     "release.vz",    "limit_position",
+    "limit_velocity"};
+
+// Row of the outcome table. A ball that never comes down through the plane
+// (it is above the flight's apex): landed 0, x, y and t_flight of the apex.
+std::vector<double> outcome_row(const dmptk::ThrowOutcome& o, const dmptk::FlightOptions& flight) {
+  Eigen::Vector3d at = o.crossing.position;
+  double t = o.crossing.time, angle = o.crossing.angle;
+  if (!o.landed) {
+    t = std::max(0.0, o.release_velocity.z() / flight.gravity);
+    Eigen::Vector3d v;
+    dmptk::flight_state(o.release_position, o.release_velocity, t, flight, at, v);
+    angle = 0;
+  }
+  const Eigen::Vector3d& p = o.release_position;
+  const Eigen::Vector3d& v = o.release_velocity;
+  return {o.landed ? 1.0 : 0.0, at.x(), at.y(), angle, t, o.release_time + t, o.release_time,
+          p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), o.limit_position, o.limit_velocity};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return dmptk::cli::run("throw-sim", [&] {
+    using namespace dmptk;
+    std::string robot, tip, output = "-";
+    std::vector<std::pair<std::string, double>> posture_values;
+    ThrowOptions world;
+    CameraOptions camera;
+    bool observe = false, quiet = false;
+    double repeatability = 0;
+    std::uint64_t seed = 1;
+    std::vector<std::vector<double>> plans;
+    ThrowPlanOptions plan_options;
+    TableFormat format = TableFormat::text;
+    enum { tip_opt = 256, drag, ball, plane, repeat, camera_opt, noise, dropout, outliers, seed_opt, plan,
+           joints, swing_time, release_pitch, elbow_ratio, dt, binary };
+    const option longs[] = {
+        {"robot", required_argument, nullptr, 'r'},          {"tip", required_argument, nullptr, tip_opt},
+        {"posture", required_argument, nullptr, 'p'},        {"release", required_argument, nullptr, 'R'},
+        {"drag", no_argument, nullptr, drag},                {"ball", required_argument, nullptr, ball},
+        {"plane", required_argument, nullptr, plane},        {"repeatability", required_argument, nullptr, repeat},
+        {"camera", required_argument, nullptr, camera_opt},  {"noise", required_argument, nullptr, noise},
+        {"dropout", required_argument, nullptr, dropout},    {"outliers", required_argument, nullptr, outliers},
+        {"seed", required_argument, nullptr, seed_opt},      {"plan", required_argument, nullptr, plan},
+        {"joints", required_argument, nullptr, joints},      {"swing-time", required_argument, nullptr, swing_time},
+        {"release-pitch", required_argument, nullptr, release_pitch},
+        {"elbow-ratio", required_argument, nullptr, elbow_ratio},
+        {"dt", required_argument, nullptr, dt},              {"output", required_argument, nullptr, 'o'},
+        {"binary", no_argument, nullptr, binary},            {"quiet", no_argument, nullptr, 'q'},
+        {"help", no_argument, nullptr, 'h'},                 {"version", no_argument, nullptr, 'V'},
+        {nullptr, 0, nullptr, 0}};
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, ":r:p:R:o:qhV", longs, nullptr)) != -1;) {
+      switch (c) {
+        case 'r': robot = optarg; break;
+        case tip_opt: tip = optarg; break;
+        case 'p': posture_values = cli::parse_assignments("--posture", optarg); break;
+        case 'R': world.release = cli::parse_probability("--release", optarg); break;
+        case drag: world.flight.drag = true; break;
+        case ball: world.flight.ball = cli::parse_ball("--ball", optarg); break;
+        case plane: world.flight.plane_height = cli::parse_double("--plane", optarg); break;
+        case repeat:
+          repeatability = cli::parse_double("--repeatability", optarg);
+          if (!(repeatability >= 0)) throw_usage("--repeatability must not be negative");
+          break;
+        case camera_opt: camera.rate = cli::parse_positive("--camera", optarg); observe = true; break;
+        case noise:
+          camera.noise = cli::parse_double("--noise", optarg);
+          if (!(camera.noise >= 0)) throw_usage("--noise must not be negative");
+          break;
+        case dropout: camera.dropout = cli::parse_probability("--dropout", optarg); break;
+        case outliers: camera.outliers = cli::parse_probability("--outliers", optarg); break;
+        case seed_opt: seed = cli::parse_seed("--seed", optarg); break;
+        case plan: plans.push_back(cli::parse_numbers("--plan", optarg, 2, 3)); break;
+        case joints: {
+          const auto names = cli::parse_names("--joints", optarg);
+          if (names.size() != 3) throw_usage("--joints takes three joint names: yaw, shoulder, elbow");
+          for (std::size_t k = 0; k < 3; ++k) plan_options.joints[k] = names[k];
+          break;
+        }
+        case swing_time: plan_options.swing_time = cli::parse_positive("--swing-time", optarg); break;
+        case release_pitch: plan_options.release_pitch = cli::parse_double("--release-pitch", optarg); break;
+        case elbow_ratio: plan_options.elbow_ratio = cli::parse_positive("--elbow-ratio", optarg); break;
+        case dt: plan_options.sample_dt = cli::parse_positive("--dt", optarg); break;
+        case 'o': output = cli::output_path(optarg); break;
+        case binary: format = TableFormat::binary; break;
+        case 'q': quiet = true; break;
+        case 'h': std::fputs(help, stdout); return 0;
+        case 'V': cli::print_version(); return 0;
+        default: cli::bad_option(c, argv, longs);
+      }
+    }
+    if (!plans.empty() && (observe || optind < argc))
+      throw_usage("--plan reads no input and writes trajectories; it does not go with --camera or a FILE");
+    if (robot.empty()) robot = cli::data_file("robots/pa10.urdf");
+    const Chain chain = Chain::load(robot, tip);
+    world.posture = Eigen::VectorXd::Zero(chain.dof());
+    for (const auto& [name, value] : posture_values) {
+      const int j = chain.index(name);
+      if (j < 0) throw_usage("--posture: the robot has no joint '" + name + "'");
+      world.posture[j] = value;
+    }
+
+    if (!plans.empty()) {
+      Output out = Output::open(output);
+      for (const auto& target : plans) {
+        const std::optional<double> angle = target.size() == 3 ? std::optional<double>(target[2]) : std::nullopt;
+        PlannedThrow planned;
+        cli::at("--plan " + format_number(target[0]) + "," + format_number(target[1]) +
+                    (angle ? "," + format_number(*angle) : std::string()),
+                [&] { planned = plan_throw(chain, world, {target[0], target[1]}, angle, plan_options); });
+        Table table = trajectory_to_table(planned.trajectory);
+        const auto& c = planned.outcome.crossing;
+        table.notes.push_back("planned by throw-sim for the target (" + format_number(target[0]) + ", " +
+                              format_number(target[1]) + "): lands at (" + format_number(c.position.x()) + ", " +
+                              format_number(c.position.y()) + "), angle " + format_number(c.angle) +
+                              " rad, release speed " + format_number(planned.outcome.release_velocity.norm()) + " m/s");
+        write_table(out, table, format);
+        if (!quiet)
+          std::fprintf(stderr, "throw-sim: target (%g, %g): landing error %.3g m, release speed %.4g m/s, peak shoulder speed %.4g rad/s\n",
+                       target[0], target[1], (c.position.head<2>() - Eigen::Vector2d(target[0], target[1])).norm(),
+                       planned.outcome.release_velocity.norm(), planned.omega);
+      }
+      out.commit();
+      return 0;
+    }
+
+    Input in = Input::open(cli::single_input(argc, argv, optind));
+    Output out = Output::open(output);
+    RowWriter rows(out, {{"kind", "throw-outcome"}}, outcome_columns);
+    Rng rng(seed);
+    long count = 0;
+    while (std::optional<Table> table = read_table(in)) {
+      ThrowOutcome outcome;
+      ThrowOptions executed = world;
+      if (repeatability > 0) {
+        executed.joint_offset.resize(chain.dof());
+        for (int j = 0; j < chain.dof(); ++j) executed.joint_offset[j] = repeatability * rng.normal();
+      }
+      cli::at(table->origin, [&] {
+        table->expect_kind("trajectory");
+        outcome = simulate_throw(chain, trajectory_from_table(*table), executed);
+      });
+      if (observe) {
+        double flight_time = outcome.crossing.time;
+        if (!outcome.landed) flight_time = 2 * std::max(0.0, outcome.release_velocity.z() / world.flight.gravity);
+        const Observations seen = observe_flight(outcome.release_position, outcome.release_velocity,
+                                                 outcome.release_time, flight_time, world.flight, camera, rng);
+        Table obs;
+        obs.set_meta("kind", "observations");
+        obs.set_meta("rate", camera.rate);
+        obs.columns = {"t", "x", "y", "z"};
+        obs.data.resize(seen.t.size(), 4);
+        obs.data.col(0) = seen.t;
+        obs.data.rightCols(3) = seen.xyz;
+        write_table(out, obs, format);
+      } else {
+        rows.write_row(outcome_row(outcome, world.flight));
+      }
+      out.flush();
+      ++count;
+    }
+    if (count == 0) throw_data(in.name(), "no trajectory table in the input");
+    out.commit();
+    return 0;
+  });
+}
