@@ -4,6 +4,7 @@ foreach(source ${unit_tests})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE dmptk GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE DMPTK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "${DMPTK_TEST_ENV}")
 endforeach()

@@ -83,3 +83,26 @@ TEST(Cup, AStillCupMissesShortByTheHeightTheBallLacks) {
   EXPECT_EQ(o.time, 1.0);
   EXPECT_EQ(trace.size(), static_cast<std::size_t>(std::lround(0.1 / w.step)));  // every 10th step
 }
+
+TEST(Cup, TheShortAndLongSwingsMissOppositeWaysAndTheirMeanCatches) {
+  CupWorld w;
+  CupSwing swing;
+  swing.back = cup_swing_short;
+  const Trajectory short_swing = cup_swing(swing);
+  swing.back = cup_swing_long;
+  const Trajectory long_swing = cup_swing(swing);
+  std::vector<CupSample> trace;
+  const CupOutcome s = simulate_cup(short_swing.t, short_swing.y.col(0), short_swing.y.col(1), w, &trace);
+  const CupOutcome l = simulate_cup(long_swing.t, long_swing.y.col(0), long_swing.y.col(1), w);
+  EXPECT_FALSE(s.caught);
+  EXPECT_FALSE(l.caught);
+  EXPECT_LT(s.miss, -0.05);  // beyond the rim's half width: a clear miss each way
+  EXPECT_GT(l.miss, 0.05);
+  // The string is never longer than the rope along the whole swing.
+  for (const CupSample& c : trace) EXPECT_LE((c.ball - (c.cup + Vector2d(0, -w.anchor_depth))).norm(), w.rope + 1e-6);
+  // The mean of the two demonstrations, sample by sample (what a learner would interpolate).
+  const Eigen::MatrixXd mean = (short_swing.y + long_swing.y) / 2;
+  const CupOutcome m = simulate_cup(short_swing.t, mean.col(0), mean.col(1), w);
+  EXPECT_TRUE(m.caught);
+  EXPECT_LT(std::abs(m.miss), w.rim_half_width);
+}

@@ -104,3 +104,28 @@ TEST(Tracking, TooFewObservationsAreAnError) {
   Eigen::VectorXd same = Eigen::VectorXd::Constant(3, 0.5);
   EXPECT_THROW(fit_ballistic(same, Eigen::MatrixXd::Zero(3, 3), TrackOptions{}), Error);
 }
+
+TEST(Tracking, TheDragModelFitsAFlightWithDragExactly) {
+  FlightOptions air;
+  air.drag = true;
+  const Vector3d p0(0.1, 0.05, 1.7), v0(4.5, 0.3, 2.4);
+  const int n = 100;
+  Eigen::VectorXd t(n);
+  Eigen::MatrixXd xyz(n, 3);
+  for (int i = 0; i < n; ++i) {
+    t[i] = 0.3 + i / 120.0;
+    Vector3d p, v;
+    flight_state(p0, v0, t[i] - 0.3, air, p, v);
+    xyz.row(i) = p.transpose();
+  }
+  TrackOptions o;
+  o.drag = true;
+  const BallisticFit fit = fit_ballistic(t, xyz, o);
+  EXPECT_LT((fit.p0 - p0).norm(), 1e-6);
+  EXPECT_LT((fit.v0 - v0).norm(), 1e-5);
+  EXPECT_EQ(fit.inliers, n);
+  // Without the drag model the same observations are fitted worse, by millimetres.
+  const BallisticFit vacuum = fit_ballistic(t, xyz, TrackOptions{});
+  EXPECT_GT(vacuum.rms, 1e-3);
+  EXPECT_LT(fit.rms, 1e-6);
+}
