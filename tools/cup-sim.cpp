@@ -24,7 +24,8 @@ centre and the time of the miss.
       --restitution E      of the ball on the cup's walls (default 0.3)
       --step H             integration step in s (default 0.0005)
       --trace FILE         also write the ball's path, one table per trajectory
-                           (t, cup.x, cup.z, ball.x, ball.z every 5 ms), to FILE
+                           (t, cup.x, cup.z, ball.x, ball.z every 10 steps:
+                           5 ms by default), to FILE (not standard output)
       --plan SWING         write a demonstration swing instead: short or long
                            (the same strategy, falling short or going long)
   -o, --output FILE        write to FILE (atomically) instead of standard output
@@ -62,7 +63,10 @@ int main(int argc, char** argv) {
           world.step = cli::parse_positive("--step", optarg);
           if (world.step > 0.01) throw_usage("--step must be at most 0.01 s");
           break;
-        case trace: trace_path = cli::output_path(optarg); break;
+        case trace:
+          trace_path = cli::output_path(optarg);
+          if (trace_path == "-") throw_usage("--trace needs a file: the outcome rows go to standard output");
+          break;
         case plan_opt: plan = cli::parse_choice("--plan", optarg, {"short", "long"}); break;
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
@@ -118,6 +122,7 @@ int main(int argc, char** argv) {
     }
     if (count == 0) throw_data(in.name(), "no trajectory table in the input");
     if (trace_out) trace_out->commit();
+    rows.finish();
     out.commit();
     return 0;
   });

@@ -39,7 +39,8 @@ Camera (instead of the outcome, write each flight as an observation table):
       --noise S            standard deviation of each coordinate, m (default 0)
       --dropout P          probability that a frame is missing (default 0)
       --outliers P         probability that an observation is a wrong blob,
-                           anywhere within 0.5 m of the ball (default 0)
+                           uniform within +-0.5 m of the ball on each axis
+                           (default 0)
       --seed N             seed of all random numbers (default 1)
 Planning (write throwing trajectories that hit the targets; no input read):
       --plan X,Y[,ANGLE]   target on the plane, and inclination in rad there
@@ -117,7 +118,9 @@ int main(int argc, char** argv) {
       switch (c) {
         case 'r': robot = optarg; break;
         case tip_opt: tip = optarg; break;
-        case 'p': posture_values = cli::parse_assignments("--posture", optarg); break;
+        case 'p':
+          for (auto& value : cli::parse_assignments("--posture", optarg)) posture_values.push_back(value);
+          break;
         case 'R': world.release = cli::parse_probability("--release", optarg); break;
         case drag: world.flight.drag = true; break;
         case ball: world.flight.ball = cli::parse_ball("--ball", optarg); break;
@@ -224,6 +227,7 @@ int main(int argc, char** argv) {
       ++count;
     }
     if (count == 0) throw_data(in.name(), "no trajectory table in the input");
+    rows.finish();
     out.commit();
     return 0;
   });

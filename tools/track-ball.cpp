@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
       ++count;
     }
     if (count == 0) throw_data(in.name(), "no observation table in the input");
+    rows.finish();
     out.commit();
     return 0;
   });

@@ -365,4 +365,9 @@ void RowWriter::write_row(std::span<const double> values) {
   dmptk::write_row(*out_, values.data(), values.size());
 }
 
+void RowWriter::finish() {
+  if (header_written_) out_->put('\n');
+  header_written_ = false;
+}
+
 }  // namespace dmptk

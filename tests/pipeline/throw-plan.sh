@@ -16,9 +16,9 @@ check() {  # label, target x, target y, outcome row
 for target in 2.0,0 1.5,0.5 3.5,0 3.3,0.5; do
   tx=${target%,*} ty=${target#*,}
   throw-sim --plan "$target" -q > plan.csv
-  check "plan $target" "$tx" "$ty" "$(throw-sim plan.csv | tail -1)"
-  check "plan $target as a DMP" "$tx" "$ty" "$(dmp-fit -q plan.csv | dmp-run | throw-sim | tail -1)"
+  check "plan $target" "$tx" "$ty" "$(throw-sim plan.csv | grep . | tail -1)"
+  check "plan $target as a DMP" "$tx" "$ty" "$(dmp-fit -q plan.csv | dmp-run | throw-sim | grep . | tail -1)"
   # With drag: planned for the air, it hits in the air.
-  check "plan $target with drag" "$tx" "$ty" "$(throw-sim --drag --plan "$target" -q | throw-sim --drag | tail -1)"
+  check "plan $target with drag" "$tx" "$ty" "$(throw-sim --drag --plan "$target" -q | throw-sim --drag | grep . | tail -1)"
 done
 exit $fail

@@ -7,13 +7,13 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cd "$scratch"
 throw-sim --plan 3,0 -q > plan.csv
-truth=$(throw-sim plan.csv | tail -1 | cut -d, -f2,3)
+truth=$(throw-sim plan.csv | grep . | tail -1 | cut -d, -f2,3)
 i=0; : > plans.csv
 while [ $i -lt 100 ]; do cat plan.csv >> plans.csv; i=$((i + 1)); done
 throw-sim --camera 120 --noise 0.005 --outliers 0.05 --seed 1 plans.csv > seen.csv
 median() {  # loss -> median landing error over the 100 throws
   track-ball --loss "$1" seen.csv | awk -F, -v truth="$truth" 'BEGIN{split(truth, p, ",")}
-    NR > 2 {print sqrt(($2 - p[1])^2 + ($3 - p[2])^2)}' | sort -g | awk '{a[NR] = $1} END{
+    NR > 2 && NF > 0 {print sqrt(($2 - p[1])^2 + ($3 - p[2])^2)}' | sort -g | awk '{a[NR] = $1} END{
     if (NR != 100) {print "expected 100 rows, got " NR > "/dev/stderr"; exit 1}
     printf "%.6g\n", (a[50] + a[51]) / 2}'
 }

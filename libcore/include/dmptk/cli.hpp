@@ -57,7 +57,7 @@ void at(const std::string& where, const std::function<void()>& body);
 
 // A file shipped with dmptk (e.g. "robots/pa10.urdf"): looked for under
 // $DMPTK_DATA_DIR, then <tool's directory>/../share/dmptk (an installation),
-// then the source tree's data/ (a build). Throws a usage error when absent.
+// then the source tree's data/ (a build). Throws a data error when absent.
 std::string data_file(std::string_view relative);
 
 // Only one positional FILE is allowed; returns it, or "-".

@@ -36,6 +36,9 @@ class RowWriter {
             std::vector<std::string> columns);
   // Writes the header before the first row.
   void write_row(std::span<const double> values);
+  // Ends the table with its blank line (after the last row), so that streams
+  // of outcome tables concatenate; a later row starts a new table.
+  void finish();
   std::size_t columns() const { return columns_.size(); }
 
  private:
