@@ -7,6 +7,8 @@ add_library(dmptk SHARED
   src/dmp.cpp
   src/error.cpp
   src/fit.cpp
+  src/gp.cpp
+  src/hull.cpp
   src/io.cpp
   src/kinematics.cpp
   src/rng.cpp

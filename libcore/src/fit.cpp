@@ -4,16 +4,15 @@
 #include "dmptk/error.hpp"
 #include "dmptk/io.hpp"
 #include "dmptk/rollout.hpp"
+#include "quiet_ceres.hpp"
 
 #include <ceres/ceres.h>
-#include <glog/logging.h>
 
 #include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <mutex>
 
 namespace dmptk {
 
@@ -36,16 +35,6 @@ const char* to_string(RobustLoss loss) {
 }
 
 namespace {
-
-// glog would print multi-line noise on stderr; tools report errors themselves.
-void quiet_ceres() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    FLAGS_minloglevel = google::GLOG_FATAL;
-    FLAGS_logtostderr = true;
-    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("dmptk");
-  });
-}
 
 // Residual of one sample in trajectory space: s_j . p - y_j, linear in p = [y0, g, v].
 class SampleResidual final : public ceres::CostFunction {
@@ -120,7 +109,7 @@ Eigen::MatrixXd sensitivities(const Trajectory& demo, const DmpConstants& consta
 // Samples from `measured` on are the rest tail, where the target is the goal itself: y(t) - g = 0.
 void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const FitOptions& options, Dmp& dmp,
                           const Eigen::VectorXd& amplitude) {
-  quiet_ceres();
+  detail::quiet_ceres();
   const int n = dmp.basis_size();
   const int size = n + 2;
   Eigen::MatrixXd s = sensitivities(demo, dmp.constants, n, dmp.tau);
@@ -183,7 +172,82 @@ bool reserved_parameter(const std::string& key) {
   return key.starts_with("y0.") || key.starts_with("g.") || (key.size() > 1 && key[0] == 'w' && std::isdigit(static_cast<unsigned char>(key[1])));
 }
 
+// Normal equations of eq. (4)'s columns phi_k(x) x over every phase in
+// `phase` (the first `measured` rows have targets, the rest target 0): returns
+// A (lower triangle) and adds the right-hand sides to rhs. Accumulated over
+// blocks of rows, so memory stays small whatever the length of the demonstration.
+Eigen::MatrixXd ls_normal_matrix(const Basis& basis, const Eigen::VectorXd& phase, Eigen::Index measured_rows,
+                                 const Eigen::MatrixXd& targets, Eigen::MatrixXd& rhs) {
+  const int n = basis.size();
+  const Eigen::Index rows = phase.size();
+  constexpr Eigen::Index block = 256;
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n), rows_basis, dphi;
+  Eigen::VectorXd x_block, sum, dsum;
+  for (Eigen::Index start = 0; start < rows; start += block) {
+    const Eigen::Index len = std::min(block, rows - start),
+                       measured = std::clamp<Eigen::Index>(measured_rows - start, 0, len);
+    x_block = phase.segment(start, len);
+    basis.normalised(x_block, rows_basis, dphi, sum, dsum);
+    rows_basis.array().colwise() *= x_block.array();
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(rows_basis.transpose());
+    if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
+  }
+  return normal;
+}
+
+// The phases of a demonstration's samples followed by those of its rest tail.
+Eigen::VectorXd phases_with_tail(const Eigen::VectorXd& x, double alpha_x, Eigen::Index tail) {
+  const Eigen::Index samples = x.size();
+  Eigen::VectorXd all(samples + tail);
+  all.head(samples) = x;
+  for (Eigen::Index k = 1; k <= tail; ++k)
+    all[samples + k - 1] = std::exp(-alpha_x * (1.0 + static_cast<double>(k) / static_cast<double>(samples - 1)));
+  return all;
+}
+
+Eigen::Index tail_samples(double rest_tail, Eigen::Index samples) {
+  return static_cast<Eigen::Index>(std::floor(rest_tail * static_cast<double>(samples - 1) + 1e-9));
+}
+
 }  // namespace
+
+Eigen::MatrixXd solve_ridge(Eigen::MatrixXd& normal, const Eigen::MatrixXd& rhs, double ridge) {
+  const double lambda = ridge * normal.trace() / static_cast<double>(normal.rows());
+  normal.diagonal().array() += lambda;
+  return normal.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
+}
+
+NormalEquations ls_normal_equations(const Trajectory& demo, const FitOptions& options) {
+  const Eigen::Index samples = demo.samples();
+  if (samples < 2) throw_data("", "a demonstration needs at least two samples");
+  if (options.basis > samples)
+    throw_data("", std::to_string(options.basis) + " basis functions need at least as many samples; the demonstration has " +
+                       std::to_string(samples));
+  const double tau = demo.t[samples - 1] - demo.t[0];
+  if (!(std::isfinite(tau) && tau > 0)) throw_data("", "the demonstration's duration is not a finite positive number of seconds");
+  const Eigen::VectorXd y0 = demo.y.row(0).transpose(), g = demo.y.row(samples - 1).transpose();
+  Eigen::MatrixXd velocity, acceleration;
+  if (demo.yd.size() == 0 || demo.ydd.size() == 0)
+    differentiate(demo.t, demo.y, options.differentiator, velocity, acceleration);
+  Eigen::VectorXd x;
+  Eigen::MatrixXd targets;
+  forcing_targets(demo.t, demo.y, demo.yd.size() ? demo.yd : velocity, demo.ydd.size() ? demo.ydd : acceleration,
+                  options.constants, tau, g, x, targets);
+  if (options.constants.forcing_scale == ForcingScale::amplitude)
+    for (Eigen::Index d = 0; d < targets.cols(); ++d) {
+      if (g[d] == y0[d])
+        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" + demo.dofs[static_cast<std::size_t>(d)] +
+                           "' ends where it starts");
+      targets.col(d) /= g[d] - y0[d];
+    }
+  const Basis basis(options.basis, options.constants);
+  NormalEquations ne;
+  ne.rhs = Eigen::MatrixXd::Zero(options.basis, demo.dof_count());
+  ne.normal = ls_normal_matrix(basis, phases_with_tail(x, options.constants.alpha_x, tail_samples(options.rest_tail, samples)),
+                               samples, targets, ne.rhs);
+  ne.normal.triangularView<Eigen::StrictlyUpper>() = ne.normal.transpose();
+  return ne;
+}
 
 void forcing_targets(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& yd,
                      const Eigen::MatrixXd& ydd, const DmpConstants& c, double tau, const Eigen::VectorXd& g,
@@ -260,12 +324,9 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
   forcing_targets(demo.t, demo.y, yd, ydd, options.constants, dmp.tau, dmp.g, x, targets);
   // The rest tail's samples (at the mean interval after tau) have target 0: they
   // only add to the normal equations, so they are not built as data.
-  const auto tail = static_cast<Eigen::Index>(std::floor(options.rest_tail * static_cast<double>(samples - 1) + 1e-9));
+  const Eigen::Index tail = tail_samples(options.rest_tail, samples);
   const Eigen::Index rows = samples + tail;
-  Eigen::VectorXd phase_all(rows);
-  phase_all.head(samples) = x;
-  for (Eigen::Index k = 1; k <= tail; ++k)
-    phase_all[samples + k - 1] = std::exp(-options.constants.alpha_x * (1.0 + static_cast<double>(k) / static_cast<double>(samples - 1)));
+  const Eigen::VectorXd phase_all = phases_with_tail(x, options.constants.alpha_x, tail);
   const Basis basis(n, options.constants);
   Eigen::MatrixXd v(n, dofs);  // amplitude * w
   // Both regressions accumulate their normal equations over blocks of rows, so that
@@ -290,19 +351,9 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
       v.row(k) = rhs.row(k) / denominator[k];
     }
   } else {
-    // Columns phi_k(x) x of eq. (4); ridge-regularised normal equations.
-    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
-    for (Eigen::Index start = 0; start < rows; start += block) {
-      const Eigen::Index len = std::min(block, rows - start), measured = std::clamp<Eigen::Index>(samples - start, 0, len);
-      x_block = phase_all.segment(start, len);
-      basis.normalised(x_block, rows_basis, dphi, sum, dsum);
-      rows_basis.array().colwise() *= x_block.array();
-      normal.selfadjointView<Eigen::Lower>().rankUpdate(rows_basis.transpose());
-      if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
-    }
-    const double lambda = options.ridge * normal.trace() / n;
-    normal.diagonal().array() += lambda;
-    v = normal.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
+    const Eigen::MatrixXd normal = ls_normal_matrix(basis, phase_all, samples, targets, rhs);
+    Eigen::MatrixXd regularised = normal;
+    v = solve_ridge(regularised, rhs, options.ridge);
   }
   dmp.w = v * amplitude.cwiseInverse().asDiagonal();
   if (!dmp.w.allFinite()) throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");

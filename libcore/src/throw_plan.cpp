@@ -5,6 +5,8 @@
 #include "dmptk/io.hpp"
 #include "dmptk/table.hpp"
 
+#include "quiet_ceres.hpp"
+
 #include <ceres/ceres.h>
 
 #include <cmath>
@@ -139,6 +141,7 @@ PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world, const Eig
   if (shoulder.velocity > 0) omega_max = std::min(omega_max, shoulder.velocity);
   if (elbow.velocity > 0) omega_max = std::min(omega_max, elbow.velocity / std::abs(options.elbow_ratio));
 
+  detail::quiet_ceres();
   PlanResidual residual{&family, target, angle, options.release_pitch};
   const int n_params = angle ? 3 : 2;
   double best_cost = INFINITY;

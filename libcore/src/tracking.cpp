@@ -3,6 +3,8 @@
 
 #include "dmptk/error.hpp"
 
+#include "quiet_ceres.hpp"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/QR>
@@ -82,6 +84,7 @@ BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
     p[3 + i] = coefficients(1, i);
   }
   if (o.loss != RobustLoss::none || o.drag) {
+    detail::quiet_ceres();
     ceres::Problem::Options problem_options;
     problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     const FlightOptions flight = o.flight();

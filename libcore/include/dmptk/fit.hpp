@@ -56,6 +56,20 @@ const char* to_string(RobustLoss loss);
 Dmp fit_dmp(const Trajectory& demo, const FitOptions& options);
 FitReport reproduction_error(const Dmp& dmp, const Trajectory& demo);
 
+// The normal equations of the ls fit of one demonstration (with its rest
+// tail): normal = sum_j phi_j phi_j^T, rhs = sum_j phi_j f_j^T with phi_j the
+// columns phi_k(x_j) x_j of eq. (4) and f_j the forcing-term targets (divided
+// by g - y0 with amplitude scaling). Its own tau and g give its targets. The
+// ls weights are solve_ridge(normal, rhs); a weighted sum of several
+// demonstrations' equations is their joint weighted least-squares problem.
+struct NormalEquations {
+  Eigen::MatrixXd normal;  // basis x basis, symmetric
+  Eigen::MatrixXd rhs;     // basis x DOF
+};
+NormalEquations ls_normal_equations(const Trajectory& demo, const FitOptions& options);
+// (normal + lambda I)^-1 rhs with lambda = ridge * trace(normal) / basis; adds lambda to normal's diagonal.
+Eigen::MatrixXd solve_ridge(Eigen::MatrixXd& normal, const Eigen::MatrixXd& rhs, double ridge);
+
 // Phase x_j (eq. 3) and forcing-term targets (samples x DOF) of sampled
 // positions with their velocities and accelerations.
 void forcing_targets(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& yd,
