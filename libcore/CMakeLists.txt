@@ -3,10 +3,12 @@ add_library(dmptk SHARED
   src/camera.cpp
   src/cli.cpp
   src/cup.cpp
+  src/database.cpp
   src/differentiate.cpp
   src/dmp.cpp
   src/error.cpp
   src/fit.cpp
+  src/generalize.cpp
   src/gp.cpp
   src/hull.cpp
   src/io.cpp

@@ -10,21 +10,12 @@
 
 namespace {
 
-const char* help = R"(Usage: dmp-fit [OPTIONS] [FILE]
+const char* help_text = R"(Usage: dmp-fit [OPTIONS] [FILE]
 Fit a dynamic movement primitive to each demonstration (trajectory table) of
 FILE or standard input, and write one dmp table (one row) per demonstration.
 
-  -n, --basis N            basis functions per DOF (default 25)
   -m, --method M           lwr, ls (default) or ceres (robust, trajectory space)
-      --alpha-z A          alpha_z of eq. (1) (default 48)
-      --beta-z B           beta_z of eq. (1) (default alpha_z/4)
-      --alpha-x A          alpha_x of eq. (3) (default 2)
-      --width-scale S      basis widths h_k = S/(c_{k+1}-c_k)^2 (default 1)
-      --forcing-scale F    none (default, as in the paper) or amplitude: f times (g-y0)
-      --ridge R            relative ridge of the least-squares fits (default 1e-9)
-      --window K           differentiator half-window in samples (default 3)
-      --rest-tail F        fit F*tau of rest at g after the demonstration (default 0.5)
-      --loss L             ceres loss: huber (default), cauchy or none
+%MODEL%      --loss L             ceres loss: huber (default), cauchy or none
       --loss-scale S       ceres loss scale in position units (default: from the data)
       --max-iterations N   ceres iterations at most (default 100)
       --report             print the reproduction error per DOF on stderr
@@ -41,6 +32,12 @@ Velocity (yd.<dof>) and acceleration (ydd.<dof>) columns are used when present.
 See dmp-fit(1) and dmptk-table(5).
 )";
 
+std::string help() {
+  std::string text = help_text;
+  text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::none));
+  return text;
+}
+
 void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::string& origin, const char* against) {
   const dmptk::FitReport r = dmptk::reproduction_error(dmp, demo);
   std::fprintf(stderr, "dmp-fit: %s: reproduction error%s%s (%s, %d basis)\n", origin.c_str(), *against ? " against " : "", against,
@@ -56,43 +53,24 @@ void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::str
 int main(int argc, char** argv) {
   return dmptk::cli::run("dmp-fit", [&] {
     using namespace dmptk;
-    FitOptions fit;
-    bool beta_given = false, want_report = false, quiet = false;
+    cli::ModelOptions model;
+    FitOptions& fit = model.fit;
+    bool want_report = false, quiet = false;
     std::string output = "-", reference_file;
     TableFormat format = TableFormat::text;
-    enum { alpha_z = 256, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, rest_tail, loss, loss_scale, max_it, rep, against, binary };
-    const option longs[] = {
-        {"basis", required_argument, nullptr, 'n'},        {"method", required_argument, nullptr, 'm'},
-        {"alpha-z", required_argument, nullptr, alpha_z},  {"beta-z", required_argument, nullptr, beta_z},
-        {"alpha-x", required_argument, nullptr, alpha_x},  {"width-scale", required_argument, nullptr, width_scale},
-        {"forcing-scale", required_argument, nullptr, forcing_scale}, {"ridge", required_argument, nullptr, ridge},
-        {"window", required_argument, nullptr, window},    {"rest-tail", required_argument, nullptr, rest_tail},    {"loss", required_argument, nullptr, loss},
+    enum { loss = 256, loss_scale, max_it, rep, against, binary };
+    const std::vector<option> longs = cli::with_model_options({
+        {"method", required_argument, nullptr, 'm'},       {"loss", required_argument, nullptr, loss},
         {"loss-scale", required_argument, nullptr, loss_scale}, {"max-iterations", required_argument, nullptr, max_it},
-        {"report", no_argument, nullptr, rep},             {"report-against", required_argument, nullptr, against},             {"output", required_argument, nullptr, 'o'},
-        {"binary", no_argument, nullptr, binary},          {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},               {"version", no_argument, nullptr, 'V'},
-        {nullptr, 0, nullptr, 0}};
+        {"report", no_argument, nullptr, rep},             {"report-against", required_argument, nullptr, against},
+        {"output", required_argument, nullptr, 'o'},       {"binary", no_argument, nullptr, binary},
+        {"quiet", no_argument, nullptr, 'q'},              {"help", no_argument, nullptr, 'h'},
+        {"version", no_argument, nullptr, 'V'}});
     opterr = 0;
-    for (int c; (c = getopt_long(argc, argv, ":n:m:o:qhV", longs, nullptr)) != -1;) {
+    for (int c; (c = getopt_long(argc, argv, ":n:m:o:qhV", longs.data(), nullptr)) != -1;) {
+      if (model.handle(c, optarg)) continue;
       switch (c) {
-        case 'n': fit.basis = cli::parse_int("--basis", optarg, 1, max_basis); break;
         case 'm': fit.method = static_cast<FitMethod>(cli::parse_choice("--method", optarg, {"lwr", "ls", "ceres"})); break;
-        case alpha_z: fit.constants.alpha_z = cli::parse_positive("--alpha-z", optarg); break;
-        case beta_z: fit.constants.beta_z = cli::parse_positive("--beta-z", optarg); beta_given = true; break;
-        case alpha_x: fit.constants.alpha_x = cli::parse_positive("--alpha-x", optarg); break;
-        case width_scale: fit.constants.width_scale = cli::parse_positive("--width-scale", optarg); break;
-        case forcing_scale:
-          fit.constants.forcing_scale = static_cast<ForcingScale>(cli::parse_choice("--forcing-scale", optarg, {"none", "amplitude"}));
-          break;
-        case ridge:
-          fit.ridge = cli::parse_double("--ridge", optarg);
-          if (fit.ridge < 0) throw_usage("--ridge must not be negative");
-          break;
-        case window: fit.differentiator.half_window = cli::parse_int("--window", optarg, 1, 1000); break;
-        case rest_tail:
-          fit.rest_tail = cli::parse_double("--rest-tail", optarg);
-          if (fit.rest_tail < 0 || fit.rest_tail > 10) throw_usage("--rest-tail must be from 0 to 10");
-          break;
         case loss: fit.loss = static_cast<RobustLoss>(cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"})); break;
         case loss_scale: fit.loss_scale = cli::parse_positive("--loss-scale", optarg); break;
         case max_it: fit.max_iterations = cli::parse_int("--max-iterations", optarg, 1, 100000); break;
@@ -104,13 +82,12 @@ int main(int argc, char** argv) {
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
-        case 'h': std::fputs(help, stdout); return 0;
+        case 'h': std::fputs(help().c_str(), stdout); return 0;
         case 'V': cli::print_version(); return 0;
-        default: cli::bad_option(c, argv, longs);
+        default: cli::bad_option(c, argv, longs.data());
       }
     }
-    if (!beta_given) fit.constants.beta_z = fit.constants.alpha_z / 4;
-    if (std::string why = constants_problem(fit.constants, fit.basis); !why.empty()) throw_usage(why);
+    model.finish();
     Input in = Input::open(cli::single_input(argc, argv, optind));
     const std::vector<Table> tables = read_tables(in);
     std::optional<Trajectory> reference;

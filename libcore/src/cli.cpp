@@ -214,6 +214,72 @@ std::string single_input(int argc, char** argv, int optind) {
   return optind < argc ? argv[optind] : "-";
 }
 
+namespace {
+enum ModelCode { alpha_z = 1000, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, rest_tail };
+}  // namespace
+
+std::string model_options_help(ForcingScale default_scale) {
+  std::string text = R"(  -n, --basis N            basis functions per DOF (default 25)
+      --alpha-z A          alpha_z of eq. (1) (default 48)
+      --beta-z B           beta_z of eq. (1) (default alpha_z/4)
+      --alpha-x A          alpha_x of eq. (3) (default 2)
+      --width-scale S      basis widths h_k = S/(c_{k+1}-c_k)^2 (default 1)
+%FORCING%
+      --ridge R            relative ridge of the least-squares fits (default 1e-9)
+      --window K           differentiator half-window in samples (default 3)
+      --rest-tail F        fit F*tau of rest at g after the demonstration (default 0.5)
+)";
+  const char* forcing = default_scale == ForcingScale::none
+                            ? "      --forcing-scale F    none (default, as in the paper) or amplitude: f times (g-y0)"
+                            : "      --forcing-scale F    amplitude (default): f times (g-y0), or none";
+  text.replace(text.find("%FORCING%"), 9, forcing);
+  return text;
+}
+
+std::vector<option> with_model_options(std::vector<option> o) {
+  for (const option& m : std::initializer_list<option>{
+           {"basis", required_argument, nullptr, 'n'},          {"alpha-z", required_argument, nullptr, alpha_z},
+           {"beta-z", required_argument, nullptr, beta_z},      {"alpha-x", required_argument, nullptr, alpha_x},
+           {"width-scale", required_argument, nullptr, width_scale},
+           {"forcing-scale", required_argument, nullptr, forcing_scale},
+           {"ridge", required_argument, nullptr, ridge},        {"window", required_argument, nullptr, window},
+           {"rest-tail", required_argument, nullptr, rest_tail}})
+    o.push_back(m);
+  o.push_back({nullptr, 0, nullptr, 0});
+  return o;
+}
+
+bool ModelOptions::handle(int code, const char* value) {
+  switch (code) {
+    case 'n': fit.basis = parse_int("--basis", value, 1, max_basis); return true;
+    case alpha_z: fit.constants.alpha_z = parse_positive("--alpha-z", value); return true;
+    case beta_z:
+      fit.constants.beta_z = parse_positive("--beta-z", value);
+      beta_given = true;
+      return true;
+    case alpha_x: fit.constants.alpha_x = parse_positive("--alpha-x", value); return true;
+    case width_scale: fit.constants.width_scale = parse_positive("--width-scale", value); return true;
+    case forcing_scale:
+      fit.constants.forcing_scale = static_cast<ForcingScale>(parse_choice("--forcing-scale", value, {"none", "amplitude"}));
+      return true;
+    case ridge:
+      fit.ridge = parse_double("--ridge", value);
+      if (fit.ridge < 0) throw_usage("--ridge must not be negative");
+      return true;
+    case window: fit.differentiator.half_window = parse_int("--window", value, 1, 1000); return true;
+    case rest_tail:
+      fit.rest_tail = parse_double("--rest-tail", value);
+      if (fit.rest_tail < 0 || fit.rest_tail > 10) throw_usage("--rest-tail must be from 0 to 10");
+      return true;
+    default: return false;
+  }
+}
+
+void ModelOptions::finish() {
+  if (!beta_given) fit.constants.beta_z = fit.constants.alpha_z / 4;
+  if (std::string why = constants_problem(fit.constants, fit.basis); !why.empty()) throw_usage(why);
+}
+
 std::string data_file(std::string_view relative) {
   namespace fs = std::filesystem;
   std::vector<fs::path> roots;

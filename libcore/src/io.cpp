@@ -294,6 +294,16 @@ void Output::commit() {
     throw_data(name_, "cannot replace: " + why);
   }
   temp_.clear();
+  sync_directory(target_);
+}
+
+void sync_directory(const std::string& path) {
+  // The rename is durable once the directory that holds the name is synced.
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // the file itself is synced; a directory we cannot open cannot be synced either
+  ::fsync(fd);
+  ::close(fd);
 }
 
 std::size_t format_number(double value, char* out) {

@@ -35,7 +35,7 @@ struct Family {
       if (!joint_j.position_limited) return;
       worst = std::max({worst, hi - joint_j.upper, joint_j.lower - lo});
     };
-    check(joint[0], yaw, yaw);
+    check(joint[0], yaw - options->yaw_swing / 2, yaw + options->yaw_swing / 2);
     check(joint[1], phi - a / 2, phi + a / 2);
     check(joint[2], phi - options->elbow_ratio * a / 2, phi + options->elbow_ratio * a / 2);
     return worst;
@@ -47,6 +47,7 @@ struct Family {
     q[joint[0]] = yaw;
     q[joint[1]] = phi;
     q[joint[2]] = phi;
+    qd[joint[0]] = options->yaw_swing * min_jerk_peak / options->swing_time;
     qd[joint[1]] = omega;
     qd[joint[2]] = options->elbow_ratio * omega;
     const Eigen::Vector3d p0 = chain->forward(q).translation();
@@ -66,7 +67,7 @@ struct Family {
     tr.yd.resize(steps + 1, 3);
     tr.ydd.resize(steps + 1, 3);
     const double a = amplitude(omega);
-    const std::array<double, 3> centre{yaw, phi, phi}, amp{0, a, options->elbow_ratio * a};
+    const std::array<double, 3> centre{yaw, phi, phi}, amp{options->yaw_swing, a, options->elbow_ratio * a};
     for (Eigen::Index i = 0; i <= steps; ++i) {
       const double t = i == steps ? t_end : static_cast<double>(i) * options->sample_dt;
       const double u = t / t_end, u2 = u * u, u3 = u2 * u;

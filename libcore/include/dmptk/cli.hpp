@@ -4,6 +4,7 @@
 
 #include "dmptk/ballistics.hpp"
 #include "dmptk/error.hpp"
+#include "dmptk/fit.hpp"
 
 #include <getopt.h>
 
@@ -54,6 +55,22 @@ int parse_choice(std::string_view option, std::string_view text, const std::vect
 
 // Re-throws an error raised without a location as one at `where`.
 void at(const std::string& where, const std::function<void()>& body);
+
+// The options of a DMP's model and its least-squares fit, shared by dmp-fit
+// and dmp-generalize: --basis/-n, --alpha-z, --beta-z, --alpha-x,
+// --width-scale, --forcing-scale, --ridge, --window, --rest-tail.
+struct ModelOptions {
+  FitOptions fit;
+  bool beta_given = false;
+  // Handles getopt_long's answer `code` if it is one of these options.
+  bool handle(int code, const char* value);
+  // After parsing: the default beta_z = alpha_z / 4, and a usage error for inconsistent constants.
+  void finish();
+};
+// The long options above (short -n for --basis), to append to a tool's own.
+std::vector<option> with_model_options(std::vector<option> tool_options);
+// Their --help lines, with the tool's default forcing scale.
+std::string model_options_help(ForcingScale default_scale);
 
 // A file shipped with dmptk (e.g. "robots/pa10.urdf"): looked for under
 // $DMPTK_DATA_DIR, then <tool's directory>/../share/dmptk (an installation),

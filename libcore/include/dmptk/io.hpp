@@ -103,6 +103,8 @@ class Output {
 
 // Formats a double in shortest round-trip form ("-0" becomes "0").
 std::string format_number(double value);
+// fsync of the directory holding `path`, so that a rename into it survives a crash.
+void sync_directory(const std::string& path);
 // Appends the shortest round-trip form to `out`; returns chars written (at most 32).
 std::size_t format_number(double value, char* out);
 

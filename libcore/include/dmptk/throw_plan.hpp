@@ -6,7 +6,7 @@
 // profile, at rest at both ends, whose midpoint is the release: there the
 // shoulder is at phi, the elbow at phi too (an overarm throw, arm leaning
 // back), and their speeds are omega and elbow_ratio * omega, the profile's peak.
-// The yaw joint holds the direction. Ceres solves for (yaw, omega) so that the
+// The yaw joint turns a little (yaw_swing) about the direction. Ceres solves for (yaw, omega) so that the
 // ball lands on the target, and for phi as well when an inclination angle at
 // the target is asked for; joint position and velocity limits are bounds.
 #pragma once
@@ -26,6 +26,9 @@ struct ThrowPlanOptions {
   double swing_time = 0.5;    // s, the movement's duration; the release is at half of it
   double release_pitch = -0.3;  // phi when no angle is asked for, rad
   double elbow_ratio = 1.0;   // elbow speed / shoulder speed
+  // The yaw turns by this much during the swing (rad), centred on the release:
+  // every joint moves, so a DMP with amplitude scaling (g - y0) can encode it.
+  double yaw_swing = 0.1;
   double sample_dt = 0.002;   // s
   double tolerance = 1e-6;    // m (and rad for the angle): what counts as hit
 };

@@ -1,0 +1,157 @@
+// dmp-generalize: queries -> one dmp row each, by statistical generalization
+// over the examples of a database (paper eq. (6), section II).
+#include "dmptk/cli.hpp"
+#include "dmptk/database.hpp"
+#include "dmptk/generalize.hpp"
+#include "dmptk/table_io.hpp"
+
+#include <getopt.h>
+
+#include <cstdio>
+#include <map>
+#include <optional>
+
+namespace {
+
+const char* help_text = R"(Usage: dmp-generalize --db DIR [--query V[,V...]]... [OPTIONS] [FILE]
+Generalize the examples of the database DIR to each query and write one dmp
+table with one row per query: the shape weights w by locally weighted
+regression over the examples' samples, the goal g, start y0, duration tau
+and the examples' shared numeric parameters (a throw's release) by Gaussian
+process regression. Without --query, the queries are the rows of the table
+of FILE or standard input (columns named as the database's query).
+
+  -d, --db DIR             the example database (see dmp-db(1))
+  -Q, --query V[,V...]     a query; may be given several times
+  -k, --neighbours K       use only the K examples nearest to each query
+                           (default: all, as in the paper)
+      --kernel K           gaussian (default) or tricube weights of the examples
+      --bandwidth H        kernel width in units of each query dimension's
+                           range over the examples (default 0.5)
+      --gp-prior W         width (natural log) of the log-normal priors on the
+                           GP hyperparameters (default 1.5); 0: none, the plain
+                           maximum of the marginal likelihood
+%MODEL%  -o, --output FILE        write to FILE (atomically) instead of standard output
+      --binary             write binary tables
+  -q, --quiet              no warnings (extrapolation, GP optimisation)
+  -h, --help               show this help and exit
+  -V, --version            show the version and exit
+
+See dmp-generalize(1), dmp-db(1) and dmptk-table(5).
+)";
+
+std::string help() {
+  std::string text = help_text;
+  text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::amplitude));
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return dmptk::cli::run("dmp-generalize", [&] {
+    using namespace dmptk;
+    cli::ModelOptions model;
+    // With (g - y0) scaling the examples' shapes are comparable across
+    // amplitudes; without it, blending their weights distorts the movement.
+    model.fit.constants.forcing_scale = ForcingScale::amplitude;
+    GeneralizeOptions options;
+    std::string db, output = "-";
+    std::vector<std::vector<double>> queries;
+    int neighbours = 0;
+    bool quiet = false;
+    TableFormat format = TableFormat::text;
+    enum { kernel = 256, bandwidth, gp_prior, binary };
+    const std::vector<option> longs = cli::with_model_options({
+        {"db", required_argument, nullptr, 'd'},          {"query", required_argument, nullptr, 'Q'},
+        {"neighbours", required_argument, nullptr, 'k'},  {"kernel", required_argument, nullptr, kernel},
+        {"bandwidth", required_argument, nullptr, bandwidth}, {"gp-prior", required_argument, nullptr, gp_prior},
+        {"output", required_argument, nullptr, 'o'},      {"binary", no_argument, nullptr, binary},
+        {"quiet", no_argument, nullptr, 'q'},             {"help", no_argument, nullptr, 'h'},
+        {"version", no_argument, nullptr, 'V'}});
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, ":d:Q:k:n:o:qhV", longs.data(), nullptr)) != -1;) {
+      if (model.handle(c, optarg)) continue;
+      switch (c) {
+        case 'd': db = optarg; break;
+        case 'Q': queries.push_back(cli::parse_numbers("--query", optarg, 1, 1000)); break;
+        case 'k': neighbours = cli::parse_int("--neighbours", optarg, 1, 1000000000); break;
+        case kernel: options.kernel = static_cast<Kernel>(cli::parse_choice("--kernel", optarg, {"gaussian", "tricube"})); break;
+        case bandwidth: options.bandwidth = cli::parse_positive("--bandwidth", optarg); break;
+        case gp_prior: {
+          const double width = cli::parse_double("--gp-prior", optarg);
+          if (width < 0) throw_usage("--gp-prior must not be negative");
+          options.gp.prior = width > 0;
+          if (width > 0) options.gp.prior_width = width;
+          break;
+        }
+        case 'o': output = cli::output_path(optarg); break;
+        case binary: format = TableFormat::binary; break;
+        case 'q': quiet = true; break;
+        case 'h': std::fputs(help().c_str(), stdout); return 0;
+        case 'V': cli::print_version(); return 0;
+        default: cli::bad_option(c, argv, longs.data());
+      }
+    }
+    model.finish();
+    options.fit = model.fit;
+    if (db.empty()) throw_usage("--db DIR is required");
+    if (!queries.empty() && optind < argc) throw_usage("give the queries with --query or in a FILE, not both");
+
+    // Read the index and, under the same shared lock, every example needed.
+    DatabaseLock lock(db, false);
+    const DatabaseIndex index = Database::read_index(db);
+    if (index.ids.empty()) throw_data(db, "the database has no examples");
+    const auto dims = static_cast<Eigen::Index>(index.query_names.size());
+    std::vector<Eigen::VectorXd> qs;
+    if (queries.empty()) {
+      Input in = Input::open(cli::single_input(argc, argv, optind));
+      const Table table = read_one_table(in);
+      std::vector<Eigen::Index> cols;
+      for (const auto& name : index.query_names) cols.push_back(table.require_column(name));
+      for (Eigen::Index r = 0; r < table.rows(); ++r) {
+        Eigen::VectorXd q(dims);
+        for (Eigen::Index i = 0; i < dims; ++i) q[i] = table.data(r, cols[static_cast<std::size_t>(i)]);
+        qs.push_back(q);
+      }
+      if (qs.empty()) throw_data(table.origin, "the query table has no rows");
+    } else {
+      for (const auto& values : queries) {
+        if (static_cast<Eigen::Index>(values.size()) != dims) {
+          std::string names;
+          for (const auto& n : index.query_names) names += (names.empty() ? "" : ",") + n;
+          throw_usage("--query has " + std::to_string(values.size()) + " values; the database's queries are " + names);
+        }
+        qs.emplace_back(Eigen::Map<const Eigen::VectorXd>(values.data(), dims));
+      }
+    }
+    const Eigen::VectorXd scale = query_scale(index.queries);
+    std::map<long, Trajectory> loaded;
+    std::optional<Generalizer> generalizer;
+    std::vector<int> current;
+    std::vector<Dmp> rows;
+    for (const Eigen::VectorXd& q : qs) {
+      std::vector<int> chosen = nearest_queries(index.queries, scale, q, neighbours);
+      std::sort(chosen.begin(), chosen.end());
+      if (!generalizer || chosen != current) {
+        std::vector<Example> examples;
+        for (int k : chosen) {
+          const long id = index.ids[static_cast<std::size_t>(k)];
+          auto it = loaded.find(id);
+          if (it == loaded.end()) it = loaded.emplace(id, Database::load_example(db, id)).first;
+          examples.push_back({std::to_string(id), index.queries.row(k).transpose(), it->second});
+        }
+        generalizer.emplace(std::move(examples), options);
+        current = chosen;
+      }
+      Generalized result = generalizer->query(q);
+      if (!quiet)
+        for (const auto& w : result.warnings) std::fprintf(stderr, "dmp-generalize: warning: %s\n", w.c_str());
+      rows.push_back(std::move(result.dmp));
+    }
+    Output out = Output::open(output);
+    write_table(out, dmps_to_table(rows), format);
+    out.commit();
+    return 0;
+  });
+}
