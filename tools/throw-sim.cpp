@@ -48,6 +48,7 @@ Planning (write throwing trajectories that hit the targets; no input read):
       --swing-time T       duration of the throw in s (default 0.5)
       --release-pitch PHI  shoulder and elbow angle at release, rad (default -0.3)
       --elbow-ratio K      elbow speed over shoulder speed (default 1)
+      --yaw-swing A        the yaw turns by A rad during the throw (default 0.1)
       --dt DT              sample interval of planned trajectories (default 0.002)
 Output:
   -o, --output FILE        write to FILE (atomically) instead of standard output
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
     ThrowPlanOptions plan_options;
     TableFormat format = TableFormat::text;
     enum { tip_opt = 256, drag, ball, plane, repeat, camera_opt, noise, dropout, outliers, seed_opt, plan,
-           joints, swing_time, release_pitch, elbow_ratio, dt, binary };
+           joints, swing_time, release_pitch, elbow_ratio, yaw_swing, dt, binary };
     const option longs[] = {
         {"robot", required_argument, nullptr, 'r'},          {"tip", required_argument, nullptr, tip_opt},
         {"posture", required_argument, nullptr, 'p'},        {"release", required_argument, nullptr, 'R'},
@@ -109,6 +110,7 @@ int main(int argc, char** argv) {
         {"joints", required_argument, nullptr, joints},      {"swing-time", required_argument, nullptr, swing_time},
         {"release-pitch", required_argument, nullptr, release_pitch},
         {"elbow-ratio", required_argument, nullptr, elbow_ratio},
+        {"yaw-swing", required_argument, nullptr, yaw_swing},
         {"dt", required_argument, nullptr, dt},              {"output", required_argument, nullptr, 'o'},
         {"binary", no_argument, nullptr, binary},            {"quiet", no_argument, nullptr, 'q'},
         {"help", no_argument, nullptr, 'h'},                 {"version", no_argument, nullptr, 'V'},
@@ -147,6 +149,10 @@ int main(int argc, char** argv) {
         case swing_time: plan_options.swing_time = cli::parse_positive("--swing-time", optarg); break;
         case release_pitch: plan_options.release_pitch = cli::parse_double("--release-pitch", optarg); break;
         case elbow_ratio: plan_options.elbow_ratio = cli::parse_positive("--elbow-ratio", optarg); break;
+        case yaw_swing:
+          plan_options.yaw_swing = cli::parse_double("--yaw-swing", optarg);
+          if (!(plan_options.yaw_swing >= 0 && plan_options.yaw_swing <= 1)) throw_usage("--yaw-swing must be from 0 to 1 rad");
+          break;
         case dt: plan_options.sample_dt = cli::parse_positive("--dt", optarg); break;
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
