@@ -6,6 +6,7 @@ add_library(dmptk SHARED
   src/database.cpp
   src/differentiate.cpp
   src/dmp.cpp
+  src/example_cache.cpp
   src/error.cpp
   src/fit.cpp
   src/generalize.cpp

@@ -2,6 +2,7 @@
 // over the examples of a database (paper eq. (6), section II).
 #include "dmptk/cli.hpp"
 #include "dmptk/database.hpp"
+#include "dmptk/example_cache.hpp"
 #include "dmptk/generalize.hpp"
 #include "dmptk/table_io.hpp"
 
@@ -126,27 +127,56 @@ int main(int argc, char** argv) {
       }
     }
     const Eigen::VectorXd scale = query_scale(index.queries);
-    std::map<long, Trajectory> loaded;
+    ExampleCache cache(db, options.fit, options.gp);
+    std::map<long, ExampleSummary> summaries;
+    auto summaries_of = [&](const std::vector<int>& rows) {
+      std::vector<ExampleSummary> out;
+      for (int k : rows) {
+        const long id = index.ids[static_cast<std::size_t>(k)];
+        auto it = summaries.find(id);
+        if (it == summaries.end()) it = summaries.emplace(id, cache.summary(id, index.queries.row(k).transpose())).first;
+        out.push_back(it->second);
+      }
+      return out;
+    };
+    auto warn = [&](const std::vector<std::string>& warnings) {
+      if (!quiet)
+        for (const auto& w : warnings) std::fprintf(stderr, "dmp-generalize: warning: %s\n", w.c_str());
+    };
+    // GP hyperparameters: fitted on up to max_gp_examples examples evenly spaced
+    // in the index (all of a small database), cached until the database changes.
+    constexpr std::size_t max_gp_examples = 256;
+    const std::size_t m = index.ids.size();
+    std::vector<int> gp_rows;
+    for (std::size_t i = 0; i < std::min(m, max_gp_examples); ++i)
+      gp_rows.push_back(static_cast<int>(i * m / std::min(m, max_gp_examples)));
+    std::vector<long> gp_ids;
+    for (int k : gp_rows) gp_ids.push_back(index.ids[static_cast<std::size_t>(k)]);
+    std::optional<GpHyperparameterSet> hyper = cache.hyperparameters(index.revision, gp_ids);
     std::optional<Generalizer> generalizer;
     std::vector<int> current;
+    if (!hyper) {
+      generalizer.emplace(summaries_of(gp_rows), options);
+      hyper = generalizer->hyperparameters();
+      cache.store(index.revision, gp_ids, *hyper);
+      current = gp_rows;
+    }
     std::vector<Dmp> rows;
+    bool fit_warned = false;
     for (const Eigen::VectorXd& q : qs) {
       std::vector<int> chosen = nearest_queries(index.queries, scale, q, neighbours);
       std::sort(chosen.begin(), chosen.end());
       if (!generalizer || chosen != current) {
-        std::vector<Example> examples;
-        for (int k : chosen) {
-          const long id = index.ids[static_cast<std::size_t>(k)];
-          auto it = loaded.find(id);
-          if (it == loaded.end()) it = loaded.emplace(id, Database::load_example(db, id)).first;
-          examples.push_back({std::to_string(id), index.queries.row(k).transpose(), it->second});
-        }
-        generalizer.emplace(std::move(examples), options);
+        generalizer.emplace(summaries_of(chosen), options, &*hyper);
         current = chosen;
       }
       Generalized result = generalizer->query(q);
-      if (!quiet)
-        for (const auto& w : result.warnings) std::fprintf(stderr, "dmp-generalize: warning: %s\n", w.c_str());
+      // The fit's warnings once; the query's own (extrapolation) every time.
+      std::vector<std::string> shown;
+      for (const auto& w : result.warnings)
+        if (w.find("outside the convex hull") != std::string::npos || !fit_warned) shown.push_back(w);
+      fit_warned = true;
+      warn(shown);
       rows.push_back(std::move(result.dmp));
     }
     Output out = Output::open(output);

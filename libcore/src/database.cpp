@@ -51,6 +51,11 @@ DatabaseIndex parse_index(const Table& table, const std::string& where) {
   for (const auto& name : index.query_names)
     if (!valid_name(name)) throw_data(where, "query name '" + name + "' is not a valid column name");
   if (auto dofs = table.meta("dofs")) index.dofs = split(*dofs);
+  for (const char* key : {"revision", "next_id"})
+    if (auto v = table.meta_number(key)) {
+      if (!(*v >= 0 && *v <= 1e15 && *v == std::floor(*v))) throw_data(where, std::string(key) + " must be a whole number");
+      (key[0] == 'r' ? index.revision : index.next_id) = static_cast<long>(*v);
+    }
   std::vector<std::string> expected{"id"};
   expected.insert(expected.end(), index.query_names.begin(), index.query_names.end());
   if (table.columns != expected)
@@ -66,6 +71,7 @@ DatabaseIndex parse_index(const Table& table, const std::string& where) {
     const auto value = static_cast<long>(id);
     if (!seen.insert(value).second) throw_data(where, "row " + std::to_string(r + 1) + ": duplicate id " + std::to_string(value));
     index.ids.push_back(value);
+    index.next_id = std::max(index.next_id, value + 1);
   }
   return index;
 }
@@ -105,6 +111,8 @@ Table DatabaseIndex::to_table() const {
   table.set_meta("kind", "db-index");
   table.set_meta("query", join(query_names));
   if (!dofs.empty()) table.set_meta("dofs", join(dofs));
+  table.set_meta("revision", std::to_string(revision));
+  table.set_meta("next_id", std::to_string(next_id));
   table.columns = {"id"};
   table.columns.insert(table.columns.end(), query_names.begin(), query_names.end());
   table.data.resize(static_cast<Eigen::Index>(ids.size()), static_cast<Eigen::Index>(query_names.size()) + 1);
@@ -185,8 +193,7 @@ long Database::add(const std::string& dir, const Eigen::VectorXd& query, const T
     throw_data(table.origin, "the trajectory's degrees of freedom " + join(trajectory.dofs) +
                                  " differ from the database's " + join(index.dofs));
   remove_stale_temporaries(dir);
-  long id = 1;
-  for (long existing : index.ids) id = std::max(id, existing + 1);
+  const long id = index.next_id;
   // Example first, then the index that names it.
   Output example = Output::open(example_path(dir, id));
   write_table(example, table);
@@ -195,6 +202,8 @@ long Database::add(const std::string& dir, const Eigen::VectorXd& query, const T
   index.queries.conservativeResize(index.queries.rows() + 1, static_cast<Eigen::Index>(index.query_names.size()));
   index.queries.bottomRows(1) = query.transpose();
   if (index.dofs.empty()) index.dofs = trajectory.dofs;
+  index.next_id = id + 1;
+  ++index.revision;
   write_index(dir, index);
   return id;
 }
@@ -210,6 +219,8 @@ void Database::remove(const std::string& dir, const std::vector<long>& ids) {
   DatabaseIndex kept;
   kept.query_names = index.query_names;
   kept.dofs = index.dofs;
+  kept.revision = index.revision + 1;
+  kept.next_id = index.next_id;
   kept.queries.resize(0, index.queries.cols());
   for (std::size_t r = 0; r < index.ids.size(); ++r) {
     if (doomed.count(index.ids[r])) continue;
@@ -221,6 +232,9 @@ void Database::remove(const std::string& dir, const std::vector<long>& ids) {
   write_index(dir, kept);  // the index first: a kill now leaves files no index names
   std::error_code ec;
   for (long id : doomed) fs::remove(example_path(dir, id), ec);
+  // Their cached summaries too (ids are never reused, so this is only tidiness).
+  for (const auto& key : fs::directory_iterator(fs::path(dir) / "cache", ec))
+    for (long id : doomed) fs::remove(key.path() / (std::to_string(id) + ".bin"), ec);
   sync_directory(example_path(dir, 0));
 }
 

@@ -1,10 +1,12 @@
 // The example database (DESIGN §6): an index table of query parameters and one
 // trajectory table per example.
 //
-//   DIR/index.csv          kind=db-index; metadata query=<names>, dofs=<names>;
+//   DIR/index.csv          kind=db-index; metadata query=<names>, dofs=<names>,
+//                          revision=<changes>, next_id=<id>;
 //                          columns id, then one per query parameter
 //   DIR/examples/<id>.csv  the example's trajectory table
 //   DIR/.lock              flock(2): shared while reading, exclusive while changing
+//   DIR/cache/             derived data of dmp-generalize (example_cache.hpp); may be deleted
 //
 // Every change writes a temporary file in the same directory, fsyncs it,
 // renames it into place and fsyncs the directory: the example file first, then
@@ -28,6 +30,8 @@ struct DatabaseIndex {
   std::vector<std::string> dofs;  // of every example; empty until the first add
   std::vector<long> ids;
   Eigen::MatrixXd queries;  // ids x query parameters
+  long revision = 0;        // counts the changes: caches of derived data compare it
+  long next_id = 1;         // ids are never reused, so a cached summary of an id stays valid
   Table to_table() const;
 };
 

@@ -41,6 +41,26 @@ struct Example {
   Trajectory trajectory;
 };
 
+// What generalization needs of an example, computed once (and cacheable):
+// its normal equations under the model options, y0, g, tau, its numeric
+// movement parameters.
+struct ExampleSummary {
+  std::string id;
+  Eigen::VectorXd query;
+  std::vector<std::string> dofs;
+  double tau = 0, sample_dt = 0;
+  Eigen::VectorXd y0, g;
+  std::vector<std::pair<std::string, double>> parameters;  // numeric metadata, e.g. release
+  NormalEquations equations;
+};
+ExampleSummary summarize(const Example& example, const FitOptions& options);
+// One-row binary-friendly tables (the database's cache) and back.
+Table summary_to_table(const ExampleSummary& summary);
+ExampleSummary summary_from_table(const Table& table, const std::string& id, const Eigen::VectorXd& query);
+
+// Hyperparameters of the GPs by output name ("y0.<dof>", "g.<dof>", "tau", parameter names).
+using GpHyperparameterSet = std::vector<std::pair<std::string, GpHyperparameters>>;
+
 struct Generalized {
   Dmp dmp;
   bool extrapolating = false;         // q outside the convex hull of the example queries
@@ -50,7 +70,10 @@ struct Generalized {
 class Generalizer {
  public:
   // Throws Error when the examples do not agree (DOF names, query dimension) or cannot be fitted.
-  Generalizer(std::vector<Example> examples, const GeneralizeOptions& options);
+  // With `hyperparameters`, the GPs use them instead of fitting their own.
+  Generalizer(std::vector<ExampleSummary> examples, const GeneralizeOptions& options,
+              const GpHyperparameterSet* hyperparameters = nullptr);
+  Generalizer(const std::vector<Example>& examples, const GeneralizeOptions& options);
   ~Generalizer();
   Generalizer(Generalizer&&) noexcept;
   Generalizer& operator=(Generalizer&&) noexcept;
@@ -58,6 +81,8 @@ class Generalizer {
   Generalized query(const Eigen::VectorXd& q) const;
   int dimension() const;
   std::size_t size() const;
+  // The GPs' hyperparameters (fitted or given), to cache.
+  GpHyperparameterSet hyperparameters() const;
 
  private:
   struct State;
