@@ -1,5 +1,6 @@
 #include "dmptk/database.hpp"
 #include "dmptk/error.hpp"
+#include "dmptk/example_cache.hpp"
 #include "dmptk/table_io.hpp"
 
 #include <gtest/gtest.h>
@@ -89,4 +90,28 @@ TEST(Database, CheckExplainsEachInconsistency) {
   EXPECT_NE(Database::check(db)[0].find("duplicate id 1"), std::string::npos);
   std::ofstream(db + "/index.csv") << "# kind=db-index\n# query=x,y\nid,x\n1,1\n";
   EXPECT_NE(Database::check(db)[0].find("columns must be id,x,y"), std::string::npos);
+}
+
+TEST(Database, TheCacheIsUsedOnlyWhileTheExampleIsUnchanged) {
+  TempDir tmp;
+  const std::string db = (tmp.path / "db").string();
+  Database::init(db, {"x"});
+  Database::add(db, Eigen::VectorXd::Constant(1, 1), trajectory("a,b", 1));
+  FitOptions fit;
+  fit.basis = 2;
+  ExampleCache cache(db, fit, GpOptions{});
+  const ExampleSummary first = cache.summary(1, Eigen::VectorXd::Constant(1, 1));
+  EXPECT_TRUE(fs::exists(cache.directory() + "/1.bin"));
+  EXPECT_EQ(cache.summary(1, Eigen::VectorXd::Constant(1, 1)).g, first.g);
+  // Rewritten by hand (another size): the summary is recomputed from the new file.
+  std::ofstream(Database::example_path(db, 1)) << "# kind=trajectory\nt,a,b\n0,0,0\n0.5,5,1\n1,10.5,2\n";
+  EXPECT_EQ(cache.summary(1, Eigen::VectorXd::Constant(1, 1)).g[0], 10.5);
+  // Hyperparameters only for the revision and ids they were stored with.
+  GpHyperparameters h;
+  h.length = Eigen::VectorXd::Constant(1, 0.7);
+  cache.store(3, {1}, {{"tau", h}});
+  ASSERT_TRUE(cache.hyperparameters(3, {1}).has_value());
+  EXPECT_EQ(cache.hyperparameters(3, {1})->front().second.length[0], 0.7);
+  EXPECT_FALSE(cache.hyperparameters(4, {1}).has_value());
+  EXPECT_FALSE(cache.hyperparameters(3, {1, 2}).has_value());
 }

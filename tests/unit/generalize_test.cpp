@@ -108,3 +108,26 @@ TEST(Generalize, NearestQueriesAreNearestFirstWithScaledDistances) {
   EXPECT_EQ(near, (std::vector<int>{1, 3}));  // (10,0): 0.01+0.01; (5,0.5): 0.16+0.16
   EXPECT_EQ(nearest_queries(q, scale, Eigen::Vector2d(0, 0), 0).size(), 5u);
 }
+
+TEST(Generalize, SummariesRoundTripAndCachedHyperparametersGiveTheSameMovement) {
+  const std::vector<Example> examples = three_examples();
+  GeneralizeOptions o;
+  std::vector<ExampleSummary> summaries, restored;
+  for (const Example& e : examples) {
+    summaries.push_back(summarize(e, o.fit));
+    restored.push_back(summary_from_table(summary_to_table(summaries.back()), e.id, e.query));
+    EXPECT_EQ(restored.back().equations.normal, summaries.back().equations.normal);
+    EXPECT_EQ(restored.back().equations.rhs, summaries.back().equations.rhs);
+    EXPECT_EQ(restored.back().parameters, summaries.back().parameters);
+    EXPECT_EQ(restored.back().dofs, summaries.back().dofs);
+  }
+  const Generalizer fitted(summaries, o);
+  const GpHyperparameterSet hyper = fitted.hyperparameters();
+  const Generalizer cached(restored, o, &hyper);
+  const Eigen::Vector2d q(0.2, 0.3);
+  const Dmp a = fitted.query(q).dmp, b = cached.query(q).dmp;
+  EXPECT_EQ(a.w, b.w);
+  EXPECT_EQ(a.g, b.g);
+  EXPECT_EQ(a.y0, b.y0);
+  EXPECT_EQ(a.tau, b.tau);
+}
