@@ -7,6 +7,7 @@ add_library(dmptk SHARED
   src/differentiate.cpp
   src/dmp.cpp
   src/example_cache.cpp
+  src/environment.cpp
   src/error.cpp
   src/fit.cpp
   src/generalize.cpp
@@ -14,7 +15,9 @@ add_library(dmptk SHARED
   src/hull.cpp
   src/io.cpp
   src/kinematics.cpp
+  src/manifold.cpp
   src/rng.cpp
+  src/rollouts.cpp
   src/rollout.cpp
   src/table.cpp
   src/table_io.cpp

@@ -9,7 +9,6 @@
 #include <getopt.h>
 
 #include <cstdio>
-#include <map>
 #include <optional>
 
 namespace {
@@ -99,10 +98,10 @@ int main(int argc, char** argv) {
     if (db.empty()) throw_usage("--db DIR is required");
     if (!queries.empty() && optind < argc) throw_usage("give the queries with --query or in a FILE, not both");
 
-    // Read the index and, under the same shared lock, every example needed.
+    // Everything under the database's shared lock.
     DatabaseLock lock(db, false);
-    const DatabaseIndex index = Database::read_index(db);
-    if (index.ids.empty()) throw_data(db, "the database has no examples");
+    DatabaseModel model_of_db(db, options);
+    const DatabaseIndex& index = model_of_db.index();
     const auto dims = static_cast<Eigen::Index>(index.query_names.size());
     std::vector<Eigen::VectorXd> qs;
     if (queries.empty()) {
@@ -117,66 +116,18 @@ int main(int argc, char** argv) {
       }
       if (qs.empty()) throw_data(table.origin, "the query table has no rows");
     } else {
-      for (const auto& values : queries) {
-        if (static_cast<Eigen::Index>(values.size()) != dims) {
-          std::string names;
-          for (const auto& n : index.query_names) names += (names.empty() ? "" : ",") + n;
-          throw_usage("--query has " + std::to_string(values.size()) + " values; the database's queries are " + names);
-        }
-        qs.emplace_back(Eigen::Map<const Eigen::VectorXd>(values.data(), dims));
-      }
-    }
-    const Eigen::VectorXd scale = query_scale(index.queries);
-    ExampleCache cache(db, options.fit, options.gp);
-    std::map<long, ExampleSummary> summaries;
-    auto summaries_of = [&](const std::vector<int>& rows) {
-      std::vector<ExampleSummary> out;
-      for (int k : rows) {
-        const long id = index.ids[static_cast<std::size_t>(k)];
-        auto it = summaries.find(id);
-        if (it == summaries.end()) it = summaries.emplace(id, cache.summary(id, index.queries.row(k).transpose())).first;
-        out.push_back(it->second);
-      }
-      return out;
-    };
-    auto warn = [&](const std::vector<std::string>& warnings) {
-      if (!quiet)
-        for (const auto& w : warnings) std::fprintf(stderr, "dmp-generalize: warning: %s\n", w.c_str());
-    };
-    // GP hyperparameters: fitted on up to max_gp_examples examples evenly spaced
-    // in the index (all of a small database), cached until the database changes.
-    constexpr std::size_t max_gp_examples = 256;
-    const std::size_t m = index.ids.size();
-    std::vector<int> gp_rows;
-    for (std::size_t i = 0; i < std::min(m, max_gp_examples); ++i)
-      gp_rows.push_back(static_cast<int>(i * m / std::min(m, max_gp_examples)));
-    std::vector<long> gp_ids;
-    for (int k : gp_rows) gp_ids.push_back(index.ids[static_cast<std::size_t>(k)]);
-    std::optional<GpHyperparameterSet> hyper = cache.hyperparameters(index.revision, gp_ids);
-    std::optional<Generalizer> generalizer;
-    std::vector<int> current;
-    if (!hyper) {
-      generalizer.emplace(summaries_of(gp_rows), options);
-      hyper = generalizer->hyperparameters();
-      cache.store(index.revision, gp_ids, *hyper);
-      current = gp_rows;
+      for (const auto& values : queries)
+        qs.emplace_back(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
     }
     std::vector<Dmp> rows;
-    bool fit_warned = false;
     for (const Eigen::VectorXd& q : qs) {
-      std::vector<int> chosen = nearest_queries(index.queries, scale, q, neighbours);
-      std::sort(chosen.begin(), chosen.end());
-      if (!generalizer || chosen != current) {
-        generalizer.emplace(summaries_of(chosen), options, &*hyper);
-        current = chosen;
-      }
-      Generalized result = generalizer->query(q);
-      // The fit's warnings once; the query's own (extrapolation) every time.
-      std::vector<std::string> shown;
+      std::vector<std::string> warnings;
+      const Generalizer& generalizer = model_of_db.for_query(q, neighbours, warnings);
+      Generalized result = generalizer.query(q);
       for (const auto& w : result.warnings)
-        if (w.find("outside the convex hull") != std::string::npos || !fit_warned) shown.push_back(w);
-      fit_warned = true;
-      warn(shown);
+        if (w.find("outside the convex hull") != std::string::npos) warnings.push_back(w);
+      if (!quiet)
+        for (const auto& w : warnings) std::fprintf(stderr, "dmp-generalize: warning: %s\n", w.c_str());
       rows.push_back(std::move(result.dmp));
     }
     Output out = Output::open(output);

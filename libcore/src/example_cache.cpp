@@ -6,6 +6,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -138,6 +139,57 @@ void ExampleCache::store(long revision, const std::vector<long>& ids, const GpHy
   }
   t.set_meta("outputs", names);
   write_quietly(cache_ + "/gp.csv", t, TableFormat::text);
+}
+
+DatabaseModel::DatabaseModel(std::string dir, const GeneralizeOptions& options)
+    : dir_(std::move(dir)), options_(options), index_(Database::read_index(dir_)), cache_(dir_, options.fit, options.gp) {
+  if (index_.ids.empty()) throw_data(dir_, "the database has no examples");
+  scale_ = query_scale(index_.queries);
+  constexpr std::size_t max_gp_examples = 256;
+  const std::size_t m = index_.ids.size(), n = std::min(m, max_gp_examples);
+  std::vector<int> rows;
+  std::vector<long> ids;
+  for (std::size_t i = 0; i < n; ++i) {
+    rows.push_back(static_cast<int>(i * m / n));
+    ids.push_back(index_.ids[static_cast<std::size_t>(rows.back())]);
+  }
+  hyper_ = cache_.hyperparameters(index_.revision, ids);
+  if (!hyper_) {
+    generalizer_.emplace(summaries_of(rows), options_);
+    hyper_ = generalizer_->hyperparameters();
+    cache_.store(index_.revision, ids, *hyper_);
+    current_ = rows;
+    fit_warnings_ = generalizer_->query(index_.queries.row(rows.front()).transpose()).warnings;
+  }
+}
+
+std::vector<ExampleSummary> DatabaseModel::summaries_of(const std::vector<int>& rows) {
+  std::vector<ExampleSummary> out;
+  for (int k : rows) {
+    const long id = index_.ids[static_cast<std::size_t>(k)];
+    auto it = summaries_.find(id);
+    if (it == summaries_.end()) it = summaries_.emplace(id, cache_.summary(id, index_.queries.row(k).transpose())).first;
+    out.push_back(it->second);
+  }
+  return out;
+}
+
+const Generalizer& DatabaseModel::for_query(const Eigen::VectorXd& q, int neighbours, std::vector<std::string>& warnings) {
+  if (q.size() != index_.queries.cols()) {
+    std::string names;
+    for (const auto& n : index_.query_names) names += (names.empty() ? "" : ",") + n;
+    throw_usage("the query has " + std::to_string(q.size()) + " values; the database's queries are " + names);
+  }
+  std::vector<int> chosen = nearest_queries(index_.queries, scale_, q, neighbours);
+  std::sort(chosen.begin(), chosen.end());
+  if (!generalizer_ || chosen != current_) {
+    generalizer_.emplace(summaries_of(chosen), options_, &*hyper_);
+    current_ = chosen;
+  }
+  for (auto& w : fit_warnings_)
+    if (w.find("outside the convex hull") == std::string::npos) warnings.push_back(std::move(w));
+  fit_warnings_.clear();
+  return *generalizer_;
 }
 
 }  // namespace dmptk

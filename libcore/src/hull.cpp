@@ -55,9 +55,10 @@ Eigen::VectorXd nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen:
   return x;
 }
 
-bool in_convex_hull(const Eigen::MatrixXd& points, const Eigen::VectorXd& q, double tolerance) {
+namespace {
+// Convex weights l (sum 1, l >= 0) of the hull point nearest to q.
+Eigen::VectorXd hull_weights(const Eigen::MatrixXd& points, const Eigen::VectorXd& q) {
   const Eigen::Index m = points.rows(), dims = points.cols();
-  if (m == 0) return false;
   // In units of the points' spread about their mean, so that the row of ones
   // (weighted, to make sum l = 1 nearly exact) and the tolerances are of order 1.
   const Eigen::RowVectorXd centre = points.colwise().mean();
@@ -69,7 +70,19 @@ bool in_convex_hull(const Eigen::MatrixXd& points, const Eigen::VectorXd& q, dou
   Eigen::VectorXd b(dims + 1);
   b.head(dims) = (q - centre.transpose()) / spread;
   b[dims] = weight;
-  const Eigen::VectorXd l = nonnegative_least_squares(a, b);
+  return nonnegative_least_squares(a, b);
+}
+}  // namespace
+
+Eigen::VectorXd project_to_hull(const Eigen::MatrixXd& points, const Eigen::VectorXd& q) {
+  if (in_convex_hull(points, q, 1e-12 * std::max(1.0, points.cwiseAbs().maxCoeff()))) return q;
+  const Eigen::VectorXd l = hull_weights(points, q);
+  return points.transpose() * (l / l.sum());
+}
+
+bool in_convex_hull(const Eigen::MatrixXd& points, const Eigen::VectorXd& q, double tolerance) {
+  if (points.rows() == 0) return false;
+  const Eigen::VectorXd l = hull_weights(points, q);
   return (points.transpose() * (l / l.sum()) - q).norm() <= tolerance && std::abs(l.sum() - 1) <= 1e-6;
 }
 

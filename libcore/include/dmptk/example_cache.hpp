@@ -17,6 +17,7 @@
 #include "dmptk/database.hpp"
 #include "dmptk/generalize.hpp"
 
+#include <map>
 #include <optional>
 #include <string>
 
@@ -34,6 +35,34 @@ class ExampleCache {
   std::string dir_, cache_;
   FitOptions options_;
   std::string gp_key_;
+};
+
+// Generalization over a database as the tools use it: the index, the cache,
+// GP hyperparameters fitted on up to 256 examples evenly spaced in the index
+// (all of a small database) and cached until the database changes, and a
+// Generalizer for each query's examples. The caller holds the database's
+// shared lock while using it.
+class DatabaseModel {
+ public:
+  DatabaseModel(std::string dir, const GeneralizeOptions& options);
+  const DatabaseIndex& index() const { return index_; }
+  // The generalizer for the examples nearest to q (all when neighbours <= 0),
+  // reused while the set stays the same. Warnings of a hyperparameter fit are
+  // added to `warnings` once.
+  const Generalizer& for_query(const Eigen::VectorXd& q, int neighbours, std::vector<std::string>& warnings);
+
+ private:
+  std::vector<ExampleSummary> summaries_of(const std::vector<int>& rows);
+  std::string dir_;
+  GeneralizeOptions options_;
+  DatabaseIndex index_;
+  ExampleCache cache_;
+  Eigen::VectorXd scale_;
+  std::map<long, ExampleSummary> summaries_;
+  std::optional<GpHyperparameterSet> hyper_;
+  std::optional<Generalizer> generalizer_;
+  std::vector<int> current_;
+  std::vector<std::string> fit_warnings_;
 };
 
 }  // namespace dmptk

@@ -12,6 +12,9 @@ namespace dmptk {
 // points' units.
 bool in_convex_hull(const Eigen::MatrixXd& points, const Eigen::VectorXd& q, double tolerance);
 
+// The point of the convex hull of `points` nearest to q (q itself when inside).
+Eigen::VectorXd project_to_hull(const Eigen::MatrixXd& points, const Eigen::VectorXd& q);
+
 // min ||A x - b|| subject to x >= 0 (Lawson-Hanson active set).
 Eigen::VectorXd nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b);
 

@@ -1,0 +1,81 @@
+// What every learner shares (DESIGN §5): the target and its reward, and the
+// roll-outs themselves: sent to the environment, appended and flushed to a
+// log as each completes, and replayed from that log on --resume.
+#pragma once
+
+#include "dmptk/environment.hpp"
+#include "dmptk/table.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dmptk {
+
+// --target c=v[,c=v...] over outcome columns, --weights c=w[,...] (default 1):
+// error = sqrt(sum_c w_c (outcome_c - target_c)^2); reward r = exp(-error) as in
+// the paper (section V), or 1 / (1 + error).
+struct Target {
+  enum class Reward { exp, inverse };
+  std::vector<std::string> columns;
+  Eigen::VectorXd values, weights;
+  Reward reward_shape = Reward::exp;
+
+  static Target parse(std::string_view target, std::string_view weights);
+  // Positions of the target's columns among the outcome's; a usage error names a missing one.
+  std::vector<int> bind(const std::vector<std::string>& outcome_columns) const;
+  double error(const Eigen::VectorXd& outcome, const std::vector<int>& bound) const;
+  double reward(double error) const;
+};
+
+// The roll-outs of a learning run. Each is identified by its parameters (the
+// learner's query or theta): on --resume, the learner repeats its run and
+// every roll-out whose parameters match the next logged row is answered from
+// the log instead of the environment; a mismatch is an error (another run's
+// log). The log is a table (kind=rollout-log): rollout, the parameters
+// (p.<name>), the outcome's columns, error, reward; one row appended and
+// fsynced per roll-out. A last line cut short by a kill is dropped.
+class Rollouts {
+ public:
+  struct Options {
+    std::string environment;  // command
+    double timeout = 60;      // s
+    std::string log;          // path, or empty
+    std::string resume;       // path of the log to continue, or empty
+    std::vector<std::pair<std::string, std::string>> metadata;  // written to the log's header
+  };
+  Rollouts(Options options, Target target, std::vector<std::string> parameter_names);
+  ~Rollouts();
+
+  struct Result {
+    Eigen::VectorXd outcome;
+    double error = 0, reward = 0;
+    bool replayed = false;
+  };
+  // `trajectory` is called only when the environment is needed.
+  Result roll_out(const Eigen::VectorXd& parameters, const std::function<Table()>& trajectory);
+  long count() const { return count_; }
+  const std::vector<std::string>& outcome_columns() const { return outcome_columns_; }
+  const Target& target() const { return target_; }
+  // The outcome's values in the target's columns (after the first roll-out).
+  Eigen::VectorXd targeted(const Eigen::VectorXd& outcome) const;
+
+ private:
+  void write_header();
+  Options options_;
+  Target target_;
+  std::vector<std::string> parameter_names_, outcome_columns_;
+  std::vector<int> bound_;
+  std::unique_ptr<Environment> environment_;
+  std::vector<Eigen::VectorXd> logged_;  // rows to replay
+  std::size_t replay_ = 0;
+  int log_fd_ = -1;
+  bool header_written_ = false;
+  long count_ = 0;
+};
+
+}  // namespace dmptk

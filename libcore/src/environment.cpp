@@ -1,0 +1,176 @@
+#include "dmptk/environment.hpp"
+
+#include "dmptk/error.hpp"
+#include "dmptk/io.hpp"
+#include "dmptk/table_io.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+namespace dmptk {
+
+namespace {
+std::string errno_text() { return std::strerror(errno); }
+}  // namespace
+
+Environment::Environment(std::string command, double timeout) : command_(std::move(command)), timeout_(timeout) {
+  if (command_.empty()) throw_usage("the environment command is empty");
+  if (!(timeout > 0)) throw_usage("the environment timeout must be positive");
+  // Standard input through a socket, so that writing to an environment that
+  // has exited gives EPIPE (MSG_NOSIGNAL) instead of killing us with SIGPIPE.
+  int in_pair[2], out_pipe[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in_pair) != 0)
+    throw_data("", "cannot create the environment's input: " + errno_text());
+  if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
+    ::close(in_pair[0]);
+    ::close(in_pair[1]);
+    throw_data("", "cannot create the environment's output: " + errno_text());
+  }
+  ::shutdown(in_pair[1], SHUT_WR);  // the child only reads its end
+  const pid_t pid = ::fork();
+  if (pid < 0) throw_data("", "cannot start the environment: " + errno_text());
+  if (pid == 0) {
+    ::dup2(in_pair[1], STDIN_FILENO);
+    ::dup2(out_pipe[1], STDOUT_FILENO);
+    ::execl("/bin/sh", "sh", "-c", command_.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  pid_ = pid;
+  ::close(in_pair[1]);
+  ::close(out_pipe[1]);
+  to_ = in_pair[0];
+  ::shutdown(to_, SHUT_RD);
+  from_ = out_pipe[0];
+}
+
+Environment::~Environment() { stop(); }
+
+void Environment::stop() {
+  if (to_ >= 0) ::close(to_);  // end of input: an environment ends its outcome table and exits
+  to_ = -1;
+  if (pid_ > 0) {
+    int status = 0;
+    bool done = false;
+    for (int i = 0; i < 100 && !done; ++i) {  // up to 1 s
+      done = ::waitpid(pid_, &status, WNOHANG) == pid_;
+      if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!done) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, &status, 0);
+    }
+    pid_ = -1;
+  }
+  if (from_ >= 0) ::close(from_);
+  from_ = -1;
+}
+
+void Environment::fail(const std::string& what) {
+  const long n = count_;
+  stop();
+  throw_data("environment '" + command_ + "'", what + " (roll-out " + std::to_string(n + 1) + ")");
+}
+
+std::string Environment::next_line() {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
+  for (;;) {
+    const std::size_t newline = buffer_.find('\n');
+    if (newline != std::string::npos) {
+      std::string line = buffer_.substr(0, newline);
+      buffer_.erase(0, newline + 1);
+      return line;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) fail("no answer within " + format_number(timeout_) + " s (--env-timeout)");
+    pollfd p{from_, POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready < 0) fail("cannot wait for its answer: " + errno_text());
+    if (ready == 0) continue;
+    char chunk[4096];
+    const ssize_t got = ::read(from_, chunk, sizeof chunk);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) {
+      int status = 0;
+      std::string how = "it closed its output";
+      if (::waitpid(pid_, &status, 0) == pid_) {
+        pid_ = -1;
+        if (WIFEXITED(status)) how = "it exited with status " + std::to_string(WEXITSTATUS(status));
+        else if (WIFSIGNALED(status)) how = "it was killed by signal " + std::to_string(WTERMSIG(status));
+      }
+      fail(how + " after " + std::to_string(count_) + " roll-outs");
+    }
+    buffer_.append(chunk, static_cast<std::size_t>(got));
+    if (buffer_.size() > (1u << 24)) fail("its answer is a line of more than 16 MiB");
+  }
+}
+
+Eigen::VectorXd Environment::roll_out(const Table& trajectory) {
+  if (pid_ < 0 && to_ < 0) fail("it has been stopped");
+  Output text = Output::to_string();
+  write_table(text, trajectory);
+  const std::string& data = text.str();
+  for (std::size_t sent = 0; sent < data.size();) {
+    const ssize_t n = ::send(to_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      // It stopped reading: say why, if it has exited.
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_ && WIFEXITED(status)) {
+        pid_ = -1;
+        fail("it exited with status " + std::to_string(WEXITSTATUS(status)) + " after " + std::to_string(count_) +
+             " roll-outs");
+      }
+      fail("cannot send the trajectory: " + errno_text());
+    }
+    sent += static_cast<std::size_t>(n);
+  }
+  // Header (comments, then the column names) before the first row; blank lines are skipped.
+  std::string line = next_line();
+  while (columns_.empty()) {
+    if (line.empty() || line[0] == '#') {
+      line = next_line();
+      continue;
+    }
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', start);
+      columns_.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    for (const auto& c : columns_)
+      if (!valid_name(c)) fail("its first line is not an outcome table's header: '" + line.substr(0, 80) + "'");
+    line = next_line();
+  }
+  while (line.empty()) line = next_line();
+  Eigen::VectorXd values(static_cast<Eigen::Index>(columns_.size()));
+  std::size_t start = 0;
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    const std::size_t comma = line.find(',', start);
+    if ((comma == std::string::npos) != (i + 1 == values.size()))
+      fail("its answer '" + line.substr(0, 80) + "' does not have the " + std::to_string(values.size()) +
+           " values of its header");
+    const std::string_view field = std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    double v;
+    if (!read_number(field.data(), field.data() + field.size(), v))
+      fail("its answer '" + line.substr(0, 80) + "' is not an outcome row (column " + columns_[static_cast<std::size_t>(i)] +
+           ")");
+    values[i] = v;
+    start = comma + 1;
+  }
+  ++count_;
+  return values;
+}
+
+}  // namespace dmptk
