@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
           if (world.step > 0.01) throw_usage("--step must be at most 0.01 s");
           break;
         case trace:
-          trace_path = cli::output_path(optarg);
+          trace_path = cli::output_path(optarg, "--trace");
           if (trace_path == "-") throw_usage("--trace needs a file: the outcome rows go to standard output");
           break;
         case plan_opt: plan = cli::parse_choice("--plan", optarg, {"short", "long"}); break;
@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
         default: cli::bad_option(c, argv, longs);
       }
     }
+    if (!trace_path.empty() && trace_path == output)
+      throw_usage("--trace and -o name the same file");
     if (plan >= 0) {
       if (optind < argc || !trace_path.empty()) throw_usage("--plan reads no input; it does not go with a FILE or --trace");
       CupSwing swing;

@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
       needs_query(true);
       no_more(1);
       const std::vector<double> values = cli::parse_numbers("--query", query, 1, 1000);
+      Database::require(dir);  // before reading a table that may never come
       Input in = Input::open(extra ? args[2] : "-");
       const Table table = read_one_table(in);
       const long id = Database::add(dir, Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())), table);
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
       needs_query(false);
       if (extra == 0) throw_usage("rm needs the ids of the examples to remove");
       std::vector<long> ids;
-      for (std::size_t i = 2; i < args.size(); ++i) ids.push_back(cli::parse_int("rm", args[i], 1, 2000000000));
+      for (std::size_t i = 2; i < args.size(); ++i) ids.push_back(cli::parse_int("rm: an id", args[i], 1, 2000000000));
       Database::remove(dir, ids);
     }
     return 0;

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":r:p:R:o:qhV", longs, nullptr)) != -1;) {
       switch (c) {
-        case 'r': robot = optarg; break;
+        case 'r': robot = cli::output_path(optarg, "--robot"); break;
         case tip_opt: tip = optarg; break;
         case 'p':
           for (auto& value : cli::parse_assignments("--posture", optarg)) posture_values.push_back(value);
@@ -131,7 +131,11 @@ int main(int argc, char** argv) {
           repeatability = cli::parse_double("--repeatability", optarg);
           if (!(repeatability >= 0)) throw_usage("--repeatability must not be negative");
           break;
-        case camera_opt: camera.rate = cli::parse_positive("--camera", optarg); observe = true; break;
+        case camera_opt:
+          camera.rate = cli::parse_positive("--camera", optarg);
+          if (camera.rate > 1e5) throw_usage("--camera: at most 100000 frames per second");
+          observe = true;
+          break;
         case noise:
           camera.noise = cli::parse_double("--noise", optarg);
           if (!(camera.noise >= 0)) throw_usage("--noise must not be negative");
@@ -164,6 +168,7 @@ int main(int argc, char** argv) {
     }
     if (!plans.empty() && (observe || optind < argc))
       throw_usage("--plan reads no input and writes trajectories; it does not go with --camera or a FILE");
+    if (!plans.empty()) check(plan_options);
     if (robot.empty()) robot = cli::data_file("robots/pa10.urdf");
     const Chain chain = Chain::load(robot, tip);
     world.posture = Eigen::VectorXd::Zero(chain.dof());

@@ -1,5 +1,7 @@
 #include "dmptk/ballistics.hpp"
 
+#include "dmptk/error.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -51,6 +53,8 @@ void flight_state(const Vec& p0, const Vec& v0, double t, const FlightOptions& o
   State s{p0, v0};
   const auto steps = static_cast<long>(std::floor(t / o.step));
   for (long i = 0; i < steps; ++i) s = rk4(s, o.step, g, k);
+  if (!s.p.allFinite() || !s.v.allFinite())
+    throw_data("", "the flight with drag is not finite (the drag is too strong for the integration step; see --ball)");
   s = rk4(s, t - static_cast<double>(steps) * o.step, g, k);
   p = s.p;
   v = s.v;
@@ -76,6 +80,8 @@ PlaneCrossing plane_crossing(const Vec& p0, const Vec& v0, const FlightOptions& 
   double t = 0;
   while (t < o.max_time) {
     const State next = rk4(s, o.step, g, k);
+    if (!next.p.allFinite() || !next.v.allFinite())
+      throw_data("", "the flight with drag is not finite (the drag is too strong for the integration step; see --ball)");
     if (s.p.z() >= h && next.p.z() < h && next.v.z() < 0) {
       // Newton on the step: dz/dt = v_z, each trial state from an RK4 step of its own length.
       double tau = o.step * (s.p.z() - h) / (s.p.z() - next.p.z());

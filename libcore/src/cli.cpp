@@ -84,8 +84,8 @@ void bad_option(int code, char** argv, const option* longs) {
   throw_usage("unknown option '" + shown + "'");
 }
 
-std::string output_path(const char* text) {
-  if (text == nullptr || *text == '\0') throw_usage("-o needs a file name");
+std::string output_path(const char* text, std::string_view option) {
+  if (text == nullptr || *text == '\0') throw_usage(std::string(option) + " needs a file name");
   return text;
 }
 

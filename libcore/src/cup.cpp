@@ -1,6 +1,7 @@
 #include "dmptk/cup.hpp"
 
 #include "dmptk/error.hpp"
+#include "dmptk/io.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -111,7 +112,10 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
   bool crossed = false;
   double highest = -std::numeric_limits<double>::infinity();  // of the ball's centre above the rim
   double approach = 1;  // sign of the ball's horizontal velocity (relative to the cup) at its highest
-  const auto steps = static_cast<long>(std::floor((t[n - 1] - t[0]) / w.step));
+  const double steps_real = std::floor((t[n - 1] - t[0]) / w.step);
+  if (!(steps_real >= 1)) throw_data("", "the cup trajectory is shorter than one integration step (" + format_number(w.step) + " s)");
+  if (!(steps_real <= 1e9)) throw_data("", "the cup trajectory would take more than 10^9 integration steps");
+  const auto steps = static_cast<long>(steps_real);
   Eigen::Index k = 0;
   Vec cup = start;
   for (long i = 1; i <= steps; ++i) {

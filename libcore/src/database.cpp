@@ -124,7 +124,11 @@ Table DatabaseIndex::to_table() const {
   return table;
 }
 
+void Database::require(const std::string& dir) { require_database(dir); }
+
 DatabaseLock::DatabaseLock(const std::string& dir, bool exclusive) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw_data(dir, "no such database directory (dmp-db init creates one)");
   const std::string path = dir + "/.lock";
   fd_ = ::open(path.c_str(), (exclusive ? O_RDWR | O_CREAT : O_RDONLY) | O_CLOEXEC, 0666);
   if (fd_ < 0 && !exclusive && errno == ENOENT) return;  // a read-only copy without a lock file: nothing to wait for
@@ -204,7 +208,13 @@ long Database::add(const std::string& dir, const Eigen::VectorXd& query, const T
   if (index.dofs.empty()) index.dofs = trajectory.dofs;
   index.next_id = id + 1;
   ++index.revision;
-  write_index(dir, index);
+  try {
+    write_index(dir, index);
+  } catch (const Error&) {
+    std::error_code ec;
+    fs::remove(example_path(dir, id), ec);  // not named by any index: take it back
+    throw;
+  }
   return id;
 }
 

@@ -119,6 +119,7 @@ Eigen::VectorXd Environment::roll_out(const Table& trajectory) {
   if (pid_ < 0 && to_ < 0) fail("it has been stopped");
   Output text = Output::to_string();
   write_table(text, trajectory);
+  text.commit();  // (drains the buffer into the string)
   const std::string& data = text.str();
   for (std::size_t sent = 0; sent < data.size();) {
     const ssize_t n = ::send(to_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);

@@ -42,9 +42,10 @@ std::string stamp(const std::string& path) {
   return std::to_string(st.st_size) + ":" + std::to_string(st.st_mtim.tv_sec) + "." + std::to_string(st.st_mtim.tv_nsec);
 }
 
-std::string ids_text(const std::vector<long>& ids) {
+// The fitted examples: ids and their files' size and time, hashed.
+std::string ids_text(const std::string& dir, const std::vector<long>& ids) {
   std::string out;
-  for (long id : ids) out += (out.empty() ? "" : " ") + std::to_string(id);
+  for (long id : ids) out += std::to_string(id) + "@" + stamp(Database::example_path(dir, id)) + " ";
   return std::to_string(fnv1a(out));
 }
 
@@ -96,7 +97,7 @@ std::optional<GpHyperparameterSet> ExampleCache::hyperparameters(long revision, 
   try {
     Input in = Input::open(path);
     const Table t = read_one_table(in);
-    if (t.meta("revision") != std::to_string(revision) || t.meta("ids") != ids_text(ids) || t.meta("gp") != gp_key_)
+    if (t.meta("revision") != std::to_string(revision) || t.meta("ids") != ids_text(dir_, ids) || t.meta("gp") != gp_key_)
       return std::nullopt;
     const auto names = t.meta("outputs");
     if (!names || t.cols() < 3) return std::nullopt;
@@ -122,7 +123,7 @@ void ExampleCache::store(long revision, const std::vector<long>& ids, const GpHy
   Table t;
   t.set_meta("kind", "gp-hyperparameters");
   t.set_meta("revision", std::to_string(revision));
-  t.set_meta("ids", ids_text(ids));
+  t.set_meta("ids", ids_text(dir_, ids));
   t.set_meta("gp", gp_key_);
   std::string names;
   const Eigen::Index dims = set.front().second.length.size();

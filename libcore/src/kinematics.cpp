@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -59,9 +60,35 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
     model = urdf::parseURDF(xml);
   }
   auto invalid = [&](const std::string& why) { throw_data(source, "invalid URDF: " + why); };
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos) invalid("the file is empty");
+  if (xml.find('<') == std::string::npos) invalid("not XML");
   if (!model) invalid(collector.first_error.empty() ? "urdfdom could not parse it" : collector.first_error);
+  // urdfdom's links hold their children by shared_ptr: links in a loop would
+  // never be freed. Break every link's references when we are done.
+  struct Unlink {
+    urdf::ModelInterface& m;
+    ~Unlink() {
+      for (auto& [name, link] : m.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } unlink{*model};
   const urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root) invalid("no root link");
+  // One tree: every link reachable from the root exactly once (no loop).
+  {
+    std::vector<urdf::LinkConstSharedPtr> stack{root};
+    std::size_t reached = 0;
+    while (!stack.empty() && reached <= model->links_.size()) {
+      const urdf::LinkConstSharedPtr link = stack.back();
+      stack.pop_back();
+      ++reached;
+      for (const auto& child : link->child_links) stack.push_back(child);
+    }
+    if (reached != model->links_.size())
+      invalid("the links do not form one tree from the root link '" + root->name + "' (a loop, or links not connected)");
+  }
 
   // The links from the tip up to the root, then reversed.
   std::vector<urdf::LinkConstSharedPtr> links;
@@ -114,10 +141,14 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
     }
     chain.joints_.push_back(std::move(j));
   }
+  if (chain.movable_.empty())
+    invalid("no movable joints (revolute, continuous or prismatic) from '" + chain.base_ + "' to '" + chain.tip_ + "'");
   return chain;
 }
 
 Chain Chain::load(const std::string& path, const std::string& tip) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw_data(path, "is a directory, not a URDF file");
   std::ifstream in(path);
   if (!in) throw_data(path, std::string("cannot open the URDF: ") + std::strerror(errno));
   std::stringstream text;

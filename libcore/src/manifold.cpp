@@ -49,6 +49,7 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
   ManifoldResult best;
   best.error = std::numeric_limits<double>::infinity();
   bool done = false;
+  int success_column = -1;
   Integrator integrator;
   auto run = [&](const Eigen::VectorXd& q) {
     Generalized g = generalizer.query(q);
@@ -61,7 +62,13 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
       return trajectory_to_table(tr);
     });
     ++best.rollouts;
-    const bool success = o.success_column >= 0 ? r.outcome[o.success_column] != 0 : r.error <= o.precision;
+    if (!o.success.empty() && success_column < 0) {
+      const auto& cols = rollouts.outcome_columns();
+      for (std::size_t i = 0; i < cols.size(); ++i)
+        if (cols[i] == o.success) success_column = static_cast<int>(i);
+      if (success_column < 0) throw_usage("--success: the environment's outcome has no column '" + o.success + "'");
+    }
+    const bool success = success_column >= 0 ? r.outcome[success_column] != 0 : r.error <= o.precision;
     if (success || (!best.reached && r.error < best.error)) {
       best.query = q;
       best.dmp = dmp;

@@ -116,13 +116,18 @@ struct PlanResidual {
 
 }  // namespace
 
-PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world, const Eigen::Vector2d& target,
-                        std::optional<double> angle, const ThrowPlanOptions& options) {
+void check(const ThrowPlanOptions& options) {
   if (!(options.swing_time > 0) || !(options.sample_dt > 0) || options.sample_dt > options.swing_time / 4)
     throw_usage("the swing time must be positive and at least 4 samples long");
   const double half_steps = options.swing_time / options.sample_dt / 2;
+  if (!(half_steps <= 5e6)) throw_usage("the swing time would give more than 10^7 samples at this --dt");
   if (std::abs(half_steps - std::round(half_steps)) > 1e-9)
     throw_usage("the swing time must be an even number of sample steps, so that the release is a sample");
+}
+
+PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world, const Eigen::Vector2d& target,
+                        std::optional<double> angle, const ThrowPlanOptions& options) {
+  check(options);
   Family family{&chain, &world, &options, {}, {}};
   for (int k = 0; k < 3; ++k) {
     const auto ku = static_cast<std::size_t>(k);

@@ -2,6 +2,7 @@
 
 #include "dmptk/differentiate.hpp"
 #include "dmptk/error.hpp"
+#include "dmptk/io.hpp"
 #include "dmptk/table.hpp"
 
 #include <cmath>
@@ -25,15 +26,18 @@ ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& tr, const Thro
     throw_usage("the posture has " + std::to_string(o.posture.size()) + " values for " + std::to_string(dof) + " joints");
   double release = o.release;
   if (release < 0) {
-    release = -1;
+    bool found = false;
     for (const auto& [k, v] : tr.metadata)
       if (k == "release") {
         std::string why;
         auto value = parse_number(v, &why);
         if (!value) throw_data("", "metadata release: " + why);
         release = *value;
+        found = true;
       }
-    if (release < 0) throw_data("", "the trajectory has no release metadata (fraction of its duration); give --release");
+    if (!found) throw_data("", "the trajectory has no release metadata (fraction of its duration); give --release");
+    if (!(release >= 0 && release <= 1))
+      throw_data("", "metadata release=" + format_number(release) + " is not a fraction of the duration, from 0 to 1");
   }
   if (!(release >= 0 && release <= 1)) throw_data("", "the release must be a fraction of the duration, from 0 to 1");
 
@@ -75,7 +79,12 @@ ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& tr, const Thro
   out.release_time = t_release - tr.t[0];
   out.release_position = chain.forward(q).translation();
   out.release_velocity = chain.jacobian(q).topRows<3>() * qd;
+  if (!out.release_position.allFinite() || !out.release_velocity.allFinite())
+    throw_data("", "the release state is not finite");
   out.crossing = plane_crossing(out.release_position, out.release_velocity, o.flight);
+  if (out.crossing.found && !(out.crossing.position.allFinite() && out.crossing.velocity.allFinite() &&
+                              std::isfinite(out.crossing.time)))
+    throw_data("", "the flight is not finite (is the drag too strong? see --ball)");
   out.landed = out.crossing.found;
   return out;
 }

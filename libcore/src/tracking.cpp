@@ -138,6 +138,11 @@ BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
     }
   }
   fit.rms = fit.inliers > 0 ? std::sqrt(sum / fit.inliers) : 0;
+  if (!fit.p0.allFinite() || !fit.v0.allFinite() || !std::isfinite(fit.rms))
+    throw_data("", "the ballistic fit is not finite (observations out of range?)");
+  if (fit.inliers < 3)
+    throw_data("", "the ballistic fit explains only " + std::to_string(fit.inliers) +
+                       " observations within 3 loss scales; no flight to report (see --loss-scale)");
   return fit;
 }
 

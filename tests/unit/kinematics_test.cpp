@@ -81,9 +81,17 @@ TEST(Kinematics, ErrorsAreOneLineAndNameTheFile) {
   EXPECT_EQ(error_of("<robot name='x'/>"), "test.urdf: invalid URDF: No link elements found in urdf file");
   const std::string tree = R"(<robot name="t"><link name="a"/><link name="b"/><link name="c"/>
     <joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>
-    <joint name="j2" type="fixed"><parent link="a"/><child link="c"/></joint></robot>)";
+    <joint name="j2" type="revolute"><parent link="a"/><child link="c"/><axis xyz="0 0 1"/>
+      <limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>)";
   EXPECT_EQ(error_of(tree), "test.urdf: invalid URDF: not a serial chain: link 'a' has 2 child joints (name the tip link)");
   EXPECT_EQ(error_of(tree, "c"), "");  // a named tip picks one branch
+  EXPECT_EQ(error_of(tree, "b"), "test.urdf: invalid URDF: no movable joints (revolute, continuous or prismatic) from 'a' to 'b'");
+  const std::string loop = R"(<robot name="l"><link name="a"/><link name="b"/><link name="c"/>
+    <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>
+    <joint name="j2" type="continuous"><parent link="b"/><child link="c"/></joint>
+    <joint name="j3" type="continuous"><parent link="c"/><child link="b"/></joint></robot>)";
+  EXPECT_TRUE(error_of(loop).starts_with("test.urdf: invalid URDF: ")) << error_of(loop);
+  EXPECT_EQ(error_of("robot: {name: x}"), "test.urdf: invalid URDF: not XML");
   EXPECT_EQ(error_of(tree, "nope"), "test.urdf: invalid URDF: no link named 'nope'");
   const std::string floating = R"(<robot name="f"><link name="a"/><link name="b"/>
     <joint name="j" type="floating"><parent link="a"/><child link="b"/></joint></robot>)";

@@ -29,7 +29,7 @@ int run(const char* name, const std::function<int()>& body);
 [[noreturn]] void bad_option(int code, char** argv, const option* longs);
 
 // The value of -o: a file name, not empty.
-std::string output_path(const char* text);
+std::string output_path(const char* text, std::string_view option = "-o");
 
 // Prints "name (dmptk) VERSION" on stdout.
 void print_version();

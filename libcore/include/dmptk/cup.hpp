@@ -71,8 +71,8 @@ struct CupSwing {
   double back_time = 0.25, forward = 0.2, forward_time = 0.3, lift = 0.3, duration = 1.6;  // s and m
   double sample_dt = 0.002;  // s
 };
-inline constexpr double cup_swing_short = 0.18;  // back (m) of the swing that falls short
-inline constexpr double cup_swing_long = 0.20;   // and of the one that goes long
+inline constexpr double cup_swing_short = 0.16;  // back (m) of the swing that falls short
+inline constexpr double cup_swing_long = 0.22;   // and of the one that goes long
 // Columns t, x, z.
 Trajectory cup_swing(const CupSwing& swing);
 

@@ -49,6 +49,8 @@ class Database {
   static std::vector<std::string> check(const std::string& dir);
 
   static std::string example_path(const std::string& dir, long id);
+  // Throws (data) unless dir is a database directory with an index.
+  static void require(const std::string& dir);
   static Trajectory load_example(const std::string& dir, long id);
 };
 

@@ -31,7 +31,7 @@ struct ManifoldOptions {
   long max_rollouts = 100;
   double rate = 1.0;            // alpha of eq. (14); the fd step's damping
   double perturbation = 0.02;   // fd and the secant's start: dq_i as a fraction of the query range
-  int success_column = -1;      // stop when this outcome column is nonzero (e.g. caught), if >= 0
+  std::string success;          // if set: stop when this outcome column is nonzero (e.g. caught)
   double dt = -1;               // roll-out sample interval; < 0: the DMP's sample_dt
 };
 

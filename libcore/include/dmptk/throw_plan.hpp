@@ -33,6 +33,9 @@ struct ThrowPlanOptions {
   double tolerance = 1e-6;    // m (and rad for the angle): what counts as hit
 };
 
+// Throws a usage error when the options cannot give a trajectory (sizes, sampling).
+void check(const ThrowPlanOptions& options);
+
 struct PlannedThrow {
   Trajectory trajectory;  // with release metadata, exact velocity and acceleration columns
   ThrowOutcome outcome;   // simulate_throw of that trajectory

@@ -1,0 +1,185 @@
+// manifold-learn: stage 2 (section III): search the query q of the
+// generalization (eq. 6) until the environment's outcome meets the target.
+#include "dmptk/cli.hpp"
+#include "dmptk/database.hpp"
+#include "dmptk/example_cache.hpp"
+#include "dmptk/manifold.hpp"
+#include "dmptk/table_io.hpp"
+
+#include <getopt.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace {
+
+const char* help_text = R"(Usage: manifold-learn --db DIR --target C=V[,C=V...] --env CMD [OPTIONS]
+Learn on the manifold of the examples of DIR: search the query q whose
+generalized movement (dmp-generalize) makes the environment CMD's outcome
+meet the target, and write the best movement as a dmp row.
+
+  -d, --db DIR             the example database (see dmp-db(1))
+  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25
+      --weights C=W[,...]  weights of the target's columns in the error (default 1)
+      --reward SHAPE       exp (default, r = exp(-error) as in the paper) or
+                           inverse (r = 1/(1+error))
+  -e, --env CMD            the environment, run once as /bin/sh -c CMD
+      --env-timeout S      seconds to wait for each outcome (default 60)
+  -m, --method M           secant (default), const (eq. 14) or fd (eqs. 10-12)
+      --precision E        stop when the error is at most E (default 0.01)
+      --success C          stop instead when outcome column C is nonzero (e.g. caught)
+      --max-rollouts N     stop after N roll-outs (default 100)
+      --rate A             alpha of eq. (14); fd: the largest step factor (default 1)
+      --perturbation F     fd and secant: dq as a fraction of each query
+                           dimension's range over the examples (default 0.02)
+      --start V[,V...]     the first query (default: the target, when the target
+                           names the query's own quantities; else the centre of
+                           the example queries)
+      --log FILE           append every roll-out to FILE as it completes (never
+                           overwrites an existing FILE)
+      --resume FILE        continue the run logged in FILE: its roll-outs are
+                           not repeated, new ones are appended to it
+      --dt DT              sample interval of the roll-outs (default: the examples')
+      --kernel K           dmp-generalize's options: gaussian or tricube,
+      --bandwidth H        kernel width (default 0.5),
+      --gp-prior W         GP prior width (default 1.5; 0: none)
+%MODEL%  -o, --output FILE        write the learned dmp row to FILE (atomically)
+      --binary             write a binary table
+  -q, --quiet              no progress or summary on standard error
+  -h, --help               show this help and exit
+  -V, --version            show the version and exit
+
+Progress goes to standard error when it is a terminal. See manifold-learn(1).
+)";
+
+std::string help() {
+  std::string text = help_text;
+  text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::amplitude));
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return dmptk::cli::run("manifold-learn", [&] {
+    using namespace dmptk;
+    cli::ModelOptions model;
+    model.fit.constants.forcing_scale = ForcingScale::amplitude;  // as dmp-generalize
+    GeneralizeOptions generalize;
+    ManifoldOptions learn;
+    Rollouts::Options roll;
+    std::string db, target_text, weights_text, success, output = "-";
+    std::vector<double> start;
+    Target::Reward reward = Target::Reward::exp;
+    bool quiet = false;
+    TableFormat format = TableFormat::text;
+    enum { weights = 256, reward_opt, env_timeout, precision, success_opt, max_rollouts, rate, perturbation, start_opt,
+           log, resume, dt, kernel, bandwidth, gp_prior, binary };
+    const std::vector<option> longs = cli::with_model_options({
+        {"db", required_argument, nullptr, 'd'},               {"target", required_argument, nullptr, 't'},
+        {"weights", required_argument, nullptr, weights},      {"reward", required_argument, nullptr, reward_opt},
+        {"env", required_argument, nullptr, 'e'},              {"env-timeout", required_argument, nullptr, env_timeout},
+        {"method", required_argument, nullptr, 'm'},           {"precision", required_argument, nullptr, precision},
+        {"success", required_argument, nullptr, success_opt},  {"max-rollouts", required_argument, nullptr, max_rollouts},
+        {"rate", required_argument, nullptr, rate},            {"perturbation", required_argument, nullptr, perturbation},
+        {"start", required_argument, nullptr, start_opt},      {"log", required_argument, nullptr, log},
+        {"resume", required_argument, nullptr, resume},        {"dt", required_argument, nullptr, dt},
+        {"kernel", required_argument, nullptr, kernel},        {"bandwidth", required_argument, nullptr, bandwidth},
+        {"gp-prior", required_argument, nullptr, gp_prior},    {"output", required_argument, nullptr, 'o'},
+        {"binary", no_argument, nullptr, binary},              {"quiet", no_argument, nullptr, 'q'},
+        {"help", no_argument, nullptr, 'h'},                   {"version", no_argument, nullptr, 'V'}});
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, ":d:t:e:m:n:o:qhV", longs.data(), nullptr)) != -1;) {
+      if (model.handle(c, optarg)) continue;
+      switch (c) {
+        case 'd': db = optarg; break;
+        case 't': target_text = optarg; break;
+        case weights: weights_text = optarg; break;
+        case reward_opt: reward = static_cast<Target::Reward>(cli::parse_choice("--reward", optarg, {"exp", "inverse"})); break;
+        case 'e': roll.environment = optarg; break;
+        case env_timeout: roll.timeout = cli::parse_positive("--env-timeout", optarg); break;
+        case 'm':
+          learn.method = static_cast<ManifoldMethod>(cli::parse_choice("--method", optarg, {"fd", "const", "secant"}));
+          break;
+        case precision: learn.precision = cli::parse_positive("--precision", optarg); break;
+        case success_opt:
+          if (!valid_name(optarg)) throw_usage("--success: '" + std::string(optarg) + "' is not a column name");
+          success = optarg;
+          break;
+        case max_rollouts: learn.max_rollouts = cli::parse_int("--max-rollouts", optarg, 1, 1000000000); break;
+        case rate: learn.rate = cli::parse_positive("--rate", optarg); break;
+        case perturbation: learn.perturbation = cli::parse_positive("--perturbation", optarg); break;
+        case start_opt: start = cli::parse_numbers("--start", optarg, 1, 1000); break;
+        case log: roll.log = cli::output_path(optarg); break;
+        case resume: roll.resume = cli::output_path(optarg); break;
+        case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
+        case kernel: generalize.kernel = static_cast<Kernel>(cli::parse_choice("--kernel", optarg, {"gaussian", "tricube"})); break;
+        case bandwidth: generalize.bandwidth = cli::parse_positive("--bandwidth", optarg); break;
+        case gp_prior: {
+          const double width = cli::parse_double("--gp-prior", optarg);
+          if (width < 0) throw_usage("--gp-prior must not be negative");
+          generalize.gp.prior = width > 0;
+          if (width > 0) generalize.gp.prior_width = width;
+          break;
+        }
+        case 'o': output = cli::output_path(optarg); break;
+        case binary: format = TableFormat::binary; break;
+        case 'q': quiet = true; break;
+        case 'h': std::fputs(help().c_str(), stdout); return 0;
+        case 'V': cli::print_version(); return 0;
+        default: cli::bad_option(c, argv, longs.data());
+      }
+    }
+    if (optind < argc) throw_usage("manifold-learn takes no FILE");
+    if (db.empty()) throw_usage("--db DIR is required");
+    if (target_text.empty()) throw_usage("--target is required");
+    if (roll.environment.empty()) throw_usage("--env CMD is required");
+    model.finish();
+    generalize.fit = model.fit;
+    Target target = Target::parse(target_text, weights_text);
+    target.reward_shape = reward;
+
+    DatabaseLock lock(db, false);
+    DatabaseModel model_of_db(db, generalize);
+    const DatabaseIndex& index = model_of_db.index();
+    const auto dims = static_cast<Eigen::Index>(index.query_names.size());
+    Eigen::VectorXd initial(dims);
+    if (!start.empty()) {
+      if (static_cast<Eigen::Index>(start.size()) != dims) throw_usage("--start has " + std::to_string(start.size()) + " values; the database's queries have " + std::to_string(dims));
+      initial = Eigen::Map<const Eigen::VectorXd>(start.data(), dims);
+    } else {
+      initial = index.queries.colwise().mean().transpose();
+      for (Eigen::Index i = 0; i < dims; ++i)
+        for (std::size_t c = 0; c < target.columns.size(); ++c)
+          if (target.columns[c] == index.query_names[static_cast<std::size_t>(i)]) initial[i] = target.values[static_cast<Eigen::Index>(c)];
+    }
+    std::vector<std::string> warnings;
+    const Generalizer& generalizer = model_of_db.for_query(initial, 0, warnings);
+    if (!quiet)
+      for (const auto& w : warnings) std::fprintf(stderr, "manifold-learn: warning: %s\n", w.c_str());
+    const char* method = learn.method == ManifoldMethod::fd ? "fd" : learn.method == ManifoldMethod::const_rate ? "const" : "secant";
+    roll.metadata = {{"tool", "manifold-learn"}, {"db", db}, {"target", target_text}, {"method", method}};
+    Rollouts rollouts(roll, target, index.query_names);
+    learn.success = success;
+    const bool show = !quiet && ::isatty(STDERR_FILENO);
+    const ManifoldResult result =
+        learn_on_manifold(generalizer, index.queries, index.query_names, initial, rollouts, learn, [&](const std::string& line) {
+          if (show) std::fprintf(stderr, "manifold-learn: %s\n", line.c_str());
+        });
+    Dmp learned = result.dmp;
+    learned.extra_metadata.emplace_back("learned_error", format_number(result.error));
+    learned.extra_metadata.emplace_back("reached", result.reached ? "1" : "0");
+    learned.extra_metadata.emplace_back("rollouts", std::to_string(result.rollouts));
+    std::string q_text;
+    for (Eigen::Index i = 0; i < result.query.size(); ++i) q_text += (i ? "," : "") + format_number(result.query[i]);
+    learned.extra_metadata.emplace_back("query", q_text);
+    Output out = Output::open(output);
+    write_table(out, dmps_to_table({learned}), format);
+    out.commit();
+    if (!quiet)
+      std::fprintf(stderr, "manifold-learn: %s: error %s after %ld roll-outs (%ld updates), q = %s\n",
+                   result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
+                   result.updates, q_text.c_str());
+    return 0;
+  });
+}
