@@ -170,6 +170,7 @@ int main(int argc, char** argv) {
     learned.extra_metadata.emplace_back("learned_error", format_number(result.error));
     learned.extra_metadata.emplace_back("reached", result.reached ? "1" : "0");
     learned.extra_metadata.emplace_back("rollouts", std::to_string(result.rollouts));
+    learned.extra_metadata.emplace_back("updates", std::to_string(result.updates));
     std::string q_text;
     for (Eigen::Index i = 0; i < result.query.size(); ++i) q_text += (i ? "," : "") + format_number(result.query[i]);
     learned.extra_metadata.emplace_back("query", q_text);
