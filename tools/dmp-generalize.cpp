@@ -25,13 +25,7 @@ of FILE or standard input (columns named as the database's query).
   -Q, --query V[,V...]     a query; may be given several times
   -k, --neighbours K       use only the K examples nearest to each query
                            (default: all, as in the paper)
-      --kernel K           gaussian (default) or tricube weights of the examples
-      --bandwidth H        kernel width in units of each query dimension's
-                           range over the examples (default 0.5)
-      --gp-prior W         width (natural log) of the log-normal priors on the
-                           GP hyperparameters (default 1.5); 0: none, the plain
-                           maximum of the marginal likelihood
-%MODEL%  -o, --output FILE        write to FILE (atomically) instead of standard output
+%GENERALIZATION%%MODEL%  -o, --output FILE        write to FILE (atomically) instead of standard output
       --binary             write binary tables
   -q, --quiet              no warnings (extrapolation, GP optimisation)
   -h, --help               show this help and exit
@@ -42,6 +36,7 @@ See dmp-generalize(1), dmp-db(1) and dmptk-table(5).
 
 std::string help() {
   std::string text = help_text;
+  text.replace(text.find("%GENERALIZATION%"), 16, dmptk::cli::generalization_options_help);
   text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::amplitude));
   return text;
 }
@@ -55,36 +50,27 @@ int main(int argc, char** argv) {
     // With (g - y0) scaling the examples' shapes are comparable across
     // amplitudes; without it, blending their weights distorts the movement.
     model.fit.constants.forcing_scale = ForcingScale::amplitude;
-    GeneralizeOptions options;
+    cli::GeneralizationOptions generalization;
+    GeneralizeOptions& options = generalization.generalize;
     std::string db, output = "-";
     std::vector<std::vector<double>> queries;
     int neighbours = 0;
     bool quiet = false;
     TableFormat format = TableFormat::text;
-    enum { kernel = 256, bandwidth, gp_prior, binary };
-    const std::vector<option> longs = cli::with_model_options({
+    enum { binary = 256 };
+    const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options({
         {"db", required_argument, nullptr, 'd'},          {"query", required_argument, nullptr, 'Q'},
-        {"neighbours", required_argument, nullptr, 'k'},  {"kernel", required_argument, nullptr, kernel},
-        {"bandwidth", required_argument, nullptr, bandwidth}, {"gp-prior", required_argument, nullptr, gp_prior},
-        {"output", required_argument, nullptr, 'o'},      {"binary", no_argument, nullptr, binary},
+        {"neighbours", required_argument, nullptr, 'k'},  {"output", required_argument, nullptr, 'o'},
+        {"binary", no_argument, nullptr, binary},
         {"quiet", no_argument, nullptr, 'q'},             {"help", no_argument, nullptr, 'h'},
-        {"version", no_argument, nullptr, 'V'}});
+        {"version", no_argument, nullptr, 'V'}}));
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":d:Q:k:n:o:qhV", longs.data(), nullptr)) != -1;) {
-      if (model.handle(c, optarg)) continue;
+      if (model.handle(c, optarg) || generalization.handle(c, optarg)) continue;
       switch (c) {
         case 'd': db = optarg; break;
         case 'Q': queries.push_back(cli::parse_numbers("--query", optarg, 1, 1000)); break;
         case 'k': neighbours = cli::parse_int("--neighbours", optarg, 1, 1000000000); break;
-        case kernel: options.kernel = static_cast<Kernel>(cli::parse_choice("--kernel", optarg, {"gaussian", "tricube"})); break;
-        case bandwidth: options.bandwidth = cli::parse_positive("--bandwidth", optarg); break;
-        case gp_prior: {
-          const double width = cli::parse_double("--gp-prior", optarg);
-          if (width < 0) throw_usage("--gp-prior must not be negative");
-          options.gp.prior = width > 0;
-          if (width > 0) options.gp.prior_width = width;
-          break;
-        }
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;

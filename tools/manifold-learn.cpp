@@ -40,10 +40,7 @@ meet the target, and write the best movement as a dmp row.
       --resume FILE        continue the run logged in FILE: its roll-outs are
                            not repeated, new ones are appended to it
       --dt DT              sample interval of the roll-outs (default: the examples')
-      --kernel K           dmp-generalize's options: gaussian or tricube,
-      --bandwidth H        kernel width (default 0.5),
-      --gp-prior W         GP prior width (default 1.5; 0: none)
-%MODEL%  -o, --output FILE        write the learned dmp row to FILE (atomically)
+%GENERALIZATION%%MODEL%  -o, --output FILE        write the learned dmp row to FILE (atomically)
       --binary             write a binary table
   -q, --quiet              no progress or summary on standard error
   -h, --help               show this help and exit
@@ -54,6 +51,7 @@ Progress goes to standard error when it is a terminal. See manifold-learn(1).
 
 std::string help() {
   std::string text = help_text;
+  text.replace(text.find("%GENERALIZATION%"), 16, dmptk::cli::generalization_options_help);
   text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::amplitude));
   return text;
 }
@@ -65,7 +63,8 @@ int main(int argc, char** argv) {
     using namespace dmptk;
     cli::ModelOptions model;
     model.fit.constants.forcing_scale = ForcingScale::amplitude;  // as dmp-generalize
-    GeneralizeOptions generalize;
+    cli::GeneralizationOptions generalization;
+    GeneralizeOptions& generalize = generalization.generalize;
     ManifoldOptions learn;
     Rollouts::Options roll;
     std::string db, target_text, weights_text, success, output = "-";
@@ -74,8 +73,8 @@ int main(int argc, char** argv) {
     bool quiet = false;
     TableFormat format = TableFormat::text;
     enum { weights = 256, reward_opt, env_timeout, precision, success_opt, max_rollouts, rate, perturbation, start_opt,
-           log, resume, dt, kernel, bandwidth, gp_prior, binary };
-    const std::vector<option> longs = cli::with_model_options({
+           log, resume, dt, binary };
+    const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options({
         {"db", required_argument, nullptr, 'd'},               {"target", required_argument, nullptr, 't'},
         {"weights", required_argument, nullptr, weights},      {"reward", required_argument, nullptr, reward_opt},
         {"env", required_argument, nullptr, 'e'},              {"env-timeout", required_argument, nullptr, env_timeout},
@@ -84,13 +83,12 @@ int main(int argc, char** argv) {
         {"rate", required_argument, nullptr, rate},            {"perturbation", required_argument, nullptr, perturbation},
         {"start", required_argument, nullptr, start_opt},      {"log", required_argument, nullptr, log},
         {"resume", required_argument, nullptr, resume},        {"dt", required_argument, nullptr, dt},
-        {"kernel", required_argument, nullptr, kernel},        {"bandwidth", required_argument, nullptr, bandwidth},
-        {"gp-prior", required_argument, nullptr, gp_prior},    {"output", required_argument, nullptr, 'o'},
+        {"output", required_argument, nullptr, 'o'},
         {"binary", no_argument, nullptr, binary},              {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},                   {"version", no_argument, nullptr, 'V'}});
+        {"help", no_argument, nullptr, 'h'},                   {"version", no_argument, nullptr, 'V'}}));
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":d:t:e:m:n:o:qhV", longs.data(), nullptr)) != -1;) {
-      if (model.handle(c, optarg)) continue;
+      if (model.handle(c, optarg) || generalization.handle(c, optarg)) continue;
       switch (c) {
         case 'd': db = optarg; break;
         case 't': target_text = optarg; break;
@@ -113,15 +111,6 @@ int main(int argc, char** argv) {
         case log: roll.log = cli::output_path(optarg); break;
         case resume: roll.resume = cli::output_path(optarg); break;
         case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
-        case kernel: generalize.kernel = static_cast<Kernel>(cli::parse_choice("--kernel", optarg, {"gaussian", "tricube"})); break;
-        case bandwidth: generalize.bandwidth = cli::parse_positive("--bandwidth", optarg); break;
-        case gp_prior: {
-          const double width = cli::parse_double("--gp-prior", optarg);
-          if (width < 0) throw_usage("--gp-prior must not be negative");
-          generalize.gp.prior = width > 0;
-          if (width > 0) generalize.gp.prior_width = width;
-          break;
-        }
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;

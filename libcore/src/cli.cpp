@@ -280,6 +280,43 @@ void ModelOptions::finish() {
   if (std::string why = constants_problem(fit.constants, fit.basis); !why.empty()) throw_usage(why);
 }
 
+namespace {
+enum GeneralizationCode { kernel_code = 1100, bandwidth_code, gp_prior_code };
+}  // namespace
+
+const char* const generalization_options_help =
+    R"(      --kernel K           gaussian (default) or tricube weights of the examples
+      --bandwidth H        kernel width in units of each query dimension's
+                           range over the examples (default 0.5)
+      --gp-prior W         width (natural log) of the log-normal priors on the
+                           GP hyperparameters (default 1.5); 0: none, the plain
+                           maximum of the marginal likelihood
+)";
+
+std::vector<option> with_generalization_options(std::vector<option> o) {
+  o.push_back({"kernel", required_argument, nullptr, kernel_code});
+  o.push_back({"bandwidth", required_argument, nullptr, bandwidth_code});
+  o.push_back({"gp-prior", required_argument, nullptr, gp_prior_code});
+  return o;
+}
+
+bool GeneralizationOptions::handle(int code, const char* value) {
+  switch (code) {
+    case kernel_code:
+      generalize.kernel = static_cast<Kernel>(parse_choice("--kernel", value, {"gaussian", "tricube"}));
+      return true;
+    case bandwidth_code: generalize.bandwidth = parse_positive("--bandwidth", value); return true;
+    case gp_prior_code: {
+      const double width = parse_double("--gp-prior", value);
+      if (width < 0) throw_usage("--gp-prior must not be negative");
+      generalize.gp.prior = width > 0;
+      if (width > 0) generalize.gp.prior_width = width;
+      return true;
+    }
+    default: return false;
+  }
+}
+
 std::string data_file(std::string_view relative) {
   namespace fs = std::filesystem;
   std::vector<fs::path> roots;

@@ -5,6 +5,7 @@
 #include "dmptk/ballistics.hpp"
 #include "dmptk/error.hpp"
 #include "dmptk/fit.hpp"
+#include "dmptk/generalize.hpp"
 
 #include <getopt.h>
 
@@ -71,6 +72,16 @@ struct ModelOptions {
 std::vector<option> with_model_options(std::vector<option> tool_options);
 // Their --help lines, with the tool's default forcing scale.
 std::string model_options_help(ForcingScale default_scale);
+
+// The options of generalization (dmp-generalize, manifold-learn): --kernel,
+// --bandwidth, --gp-prior.
+struct GeneralizationOptions {
+  GeneralizeOptions generalize;
+  bool handle(int code, const char* value);
+};
+// Appends those long options (no terminator: add the model options after).
+std::vector<option> with_generalization_options(std::vector<option> tool_options);
+extern const char* const generalization_options_help;
 
 // A file shipped with dmptk (e.g. "robots/pa10.urdf"): looked for under
 // $DMPTK_DATA_DIR, then <tool's directory>/../share/dmptk (an installation),
