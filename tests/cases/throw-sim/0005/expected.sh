@@ -1,24 +1,6 @@
 #!/bin/sh
-# Writes expout from the closed form (sh expected.sh > expout): independent of throw-sim.
-awk '
-# The outcome row of throw-sim from the release state, in closed form (no drag):
-# the ball leaves p with velocity v at t_r; it crosses the plane z = h at
-#   T = (vz + sqrt(vz^2 + 2 g (pz - h))) / g
-# (the later root of pz + vz T - g T^2 / 2 = h), at p + v T, with the inclination
-# atan2(vz - g T, |v_xy|). If the plane is above the apex (vz^2 + 2 g (pz - h) < 0)
-# the row holds the apex: landed 0, T = vz / g, angle 0.
-function outcome(px, py, pz, vx, vy, vz, tr, h, lp, lv,    g, d, T, landed, angle) {
-  g = 9.80665
-  d = vz * vz + 2 * g * (pz - h)
-  if (d >= 0) { T = (vz + sqrt(d)) / g; landed = 1; angle = atan2(vz - g * T, sqrt(vx * vx + vy * vy)) }
-  else { T = vz / g; if (T < 0) T = 0; landed = 0; angle = 0 }
-  printf "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-    landed, px + vx * T, py + vy * T, angle, T, tr + T, tr, px, py, pz, vx, vy, vz, lp, lv
-}
-function header() {
-  print "# kind=throw-outcome"
-  print "landed,x,y,angle,t_flight,t_land,t_release,release.x,release.y,release.z,release.vx,release.vy,release.vz,limit_position,limit_velocity"
-}
-function end_table() { print "" }  # the blank line that ends each table of the output
-BEGIN { q = -0.3; header(); outcome(0.5 * sin(q), 0, 1 + 0.5 * cos(q), 1.5 * cos(q), 0, -1.5 * sin(q), 0.2, 3, 0.3 - 0.2, 3 - 2.5); end_table() }
-'
+# Writes expout from the closed form in ../closed-form.awk (sh expected.sh > expout):
+# independent of throw-sim.
+awk -f "$(dirname "$0")/../closed-form.awk" -f - <<'EOF'
+BEGIN { hand(-0.3, 3); header(); outcome(HX, 0, HZ, HVX, 0, HVZ, 0.2, 3, 0.3 - 0.2, 3 - 2.5); end_table() }
+EOF
