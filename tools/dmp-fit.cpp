@@ -32,12 +32,6 @@ Velocity (yd.<dof>) and acceleration (ydd.<dof>) columns are used when present.
 See dmp-fit(1) and dmptk-table(5).
 )";
 
-std::string help() {
-  std::string text = help_text;
-  text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::none));
-  return text;
-}
-
 void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::string& origin, const char* against) {
   const dmptk::FitReport r = dmptk::reproduction_error(dmp, demo);
   std::fprintf(stderr, "dmp-fit: %s: reproduction error%s%s (%s, %d basis)\n", origin.c_str(), *against ? " against " : "", against,
@@ -82,7 +76,7 @@ int main(int argc, char** argv) {
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
-        case 'h': std::fputs(help().c_str(), stdout); return 0;
+        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::none).c_str(), stdout); return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }

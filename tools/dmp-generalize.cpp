@@ -34,13 +34,6 @@ of FILE or standard input (columns named as the database's query).
 See dmp-generalize(1), dmp-db(1) and dmptk-table(5).
 )";
 
-std::string help() {
-  std::string text = help_text;
-  text.replace(text.find("%GENERALIZATION%"), 16, dmptk::cli::generalization_options_help);
-  text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::amplitude));
-  return text;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,7 +67,7 @@ int main(int argc, char** argv) {
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
-        case 'h': std::fputs(help().c_str(), stdout); return 0;
+        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::amplitude).c_str(), stdout); return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }

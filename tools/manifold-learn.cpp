@@ -49,13 +49,6 @@ meet the target, and write the best movement as a dmp row.
 Progress goes to standard error when it is a terminal. See manifold-learn(1).
 )";
 
-std::string help() {
-  std::string text = help_text;
-  text.replace(text.find("%GENERALIZATION%"), 16, dmptk::cli::generalization_options_help);
-  text.replace(text.find("%MODEL%"), 7, dmptk::cli::model_options_help(dmptk::ForcingScale::amplitude));
-  return text;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -114,7 +107,7 @@ int main(int argc, char** argv) {
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
-        case 'h': std::fputs(help().c_str(), stdout); return 0;
+        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::amplitude).c_str(), stdout); return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }

@@ -129,22 +129,10 @@ std::vector<std::pair<std::string, double>> parse_assignments(std::string_view o
   return out;
 }
 
-namespace {
-std::vector<std::string_view> split_commas(std::string_view text) {
-  std::vector<std::string_view> items;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = text.find(',', start);
-    items.push_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) return items;
-    start = comma + 1;
-  }
-}
-}  // namespace
-
 std::vector<double> parse_numbers(std::string_view option, std::string_view text, std::size_t min_count,
                                   std::size_t max_count) {
   std::vector<double> out;
-  for (std::string_view item : split_commas(text)) out.push_back(parse_double(option, item));
+  for (const std::string& item : split_commas(text)) out.push_back(parse_double(option, item));
   if (out.size() < min_count || out.size() > max_count) {
     std::string counts = min_count == max_count ? std::to_string(min_count)
                                                 : std::to_string(min_count) + " to " + std::to_string(max_count);
@@ -170,7 +158,7 @@ std::uint64_t parse_seed(std::string_view option, std::string_view text) {
 
 std::vector<std::string> parse_names(std::string_view option, std::string_view text) {
   std::vector<std::string> out;
-  for (std::string_view item : split_commas(text)) {
+  for (const std::string& item : split_commas(text)) {
     if (!valid_name(item)) throw_usage(std::string(option) + ": '" + std::string(item) + "' is not a valid name");
     out.emplace_back(item);
   }
@@ -315,6 +303,13 @@ bool GeneralizationOptions::handle(int code, const char* value) {
     }
     default: return false;
   }
+}
+
+std::string expand_help(const char* text, ForcingScale default_scale) {
+  std::string out = text;
+  if (auto at = out.find("%GENERALIZATION%"); at != std::string::npos) out.replace(at, 16, generalization_options_help);
+  if (auto at = out.find("%MODEL%"); at != std::string::npos) out.replace(at, 7, model_options_help(default_scale));
+  return out;
 }
 
 std::string data_file(std::string_view relative) {

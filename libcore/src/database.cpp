@@ -31,15 +31,7 @@ std::string join(const std::vector<std::string>& names) {
 }
 
 std::vector<std::string> split(std::string_view text) {
-  std::vector<std::string> out;
-  if (text.empty()) return out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    out.emplace_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) return out;
-    start = comma + 1;
-  }
+  return text.empty() ? std::vector<std::string>{} : split_commas(text);
 }
 
 DatabaseIndex parse_index(const Table& table, const std::string& where) {

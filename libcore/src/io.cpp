@@ -175,7 +175,18 @@ Output Output::to_string() { return Output(-1, "<memory>", "", "", true); }
 Output Output::open(const std::string& path) {
   if (path == "-") return to_stdout();
   if (std::filesystem::is_directory(path)) throw_data(path, "is a directory");
-  std::filesystem::path target(path);
+  // A device, FIFO or socket (e.g. -o /dev/null) is written directly: renaming
+  // a temporary file over it would replace the device by a regular file.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw_data(path, "cannot open: " + errno_text());
+    return Output(fd, path, "", "", false);
+  }
+  // Through a symbolic link, the file it names is replaced, not the link.
+  std::error_code ec;
+  const std::filesystem::path resolved = std::filesystem::is_symlink(path, ec) ? std::filesystem::weakly_canonical(path, ec) : std::filesystem::path(path);
+  std::filesystem::path target = ec ? std::filesystem::path(path) : resolved;
   std::filesystem::path dir = target.parent_path();
   std::string pattern = (dir.empty() ? std::string(".") : dir.string()) + "/." +
                         target.filename().string() + ".tmp.XXXXXX";
@@ -187,7 +198,7 @@ Output Output::open(const std::string& path) {
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
-  return Output(fd, path, std::string(name.data()), path, false);
+  return Output(fd, path, std::string(name.data()), target.string(), false);
 }
 
 Output::Output(Output&& o) noexcept
@@ -229,6 +240,8 @@ Output::~Output() {
       drain();
     } catch (...) {
     }
+    if (fd_ > STDERR_FILENO) ::close(fd_);  // a device opened by open(), not standard output
+    fd_ = -1;
   }
   close_and_discard();
 }

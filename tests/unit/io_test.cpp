@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -90,4 +92,15 @@ TEST(Io, MissingFileAndDirectoryAreDataErrors) {
   }
   EXPECT_THROW(Input::open("/tmp"), Error);
   EXPECT_THROW(Output::open("/nonexistent-dir/x.csv"), Error);
+}
+
+TEST(Output, ADeviceIsWrittenInPlaceNotReplaced) {
+  {
+    Output out = Output::open("/dev/null");
+    out.write("nothing\n");
+    out.commit();
+  }
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null is no longer a device";
 }

@@ -83,6 +83,10 @@ struct GeneralizationOptions {
 std::vector<option> with_generalization_options(std::vector<option> tool_options);
 extern const char* const generalization_options_help;
 
+// A tool's --help text with its %MODEL% and %GENERALIZATION% placeholders
+// replaced by the shared options' lines.
+std::string expand_help(const char* text, ForcingScale default_scale);
+
 // A file shipped with dmptk (e.g. "robots/pa10.urdf"): looked for under
 // $DMPTK_DATA_DIR, then <tool's directory>/../share/dmptk (an installation),
 // then the source tree's data/ (a build). Throws a data error when absent.

@@ -59,6 +59,9 @@ inline bool read_number(const char* first, const char* last, double& value) noex
 // The same, and when the text is not a number, why (for messages).
 std::optional<double> parse_number(std::string_view text, std::string* why = nullptr);
 
+// "a,b,c" -> {"a", "b", "c"} (no trimming; "" -> {""}).
+std::vector<std::string> split_commas(std::string_view text);
+
 // Throws Error at `where` unless the column names are valid and unique. (The
 // readers also check that values are finite and a `t` column strictly increases.)
 void validate_names(const std::vector<std::string>& columns, const std::string& where);
