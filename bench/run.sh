@@ -9,7 +9,11 @@
 # --benchmark_filter=Fit) go to every program. The JSON of each program is kept
 # in BUILD-DIR/bench/results/. Without extra options, the lwr and ls fits run a
 # second time with glibc's heap trimming off (rows marked "heap not trimmed").
-# Set DMPTK_BENCH_BIN_DIR to time other tools' start-up.
+# Set DMPTK_BENCH_BIN_DIR to time other tools' start-up (and pipe streams through them).
+# The simulated world's targets (roll-outs and fits per second) are checked
+# in-process (bench_world, CPU time per roll-out) and end to end (bench_startup's
+# Pipe/ rows: a stream of tables through the tool's standard input and output,
+# wall time from spawn to exit, start-up included).
 set -eu
 
 usage() {
@@ -113,14 +117,15 @@ function fmt(v) {
   extra = ""
   if ("p50_ms" in f) extra = extra "p50 " fmt(f["p50_ms"]) " ms "
   if ("faults" in f) extra = extra "faults/iter " fmt(f["faults"]) " "
+  if ("cpu_ms" in f) { extra = extra "tool CPU " fmt(f["cpu_ms"]) " ms "; toolcpu[name] = f["cpu_ms"] + 0 }
   notes[name] = extra
 }
 END {
-  printf "| %-46s | %12s | %12s | %9s | %-24s |\n", "benchmark (median of 5)", "real", "CPU", "MB/s", "notes"
-  printf "|%s|%s|%s|%s|%s|\n", "------------------------------------------------", "-------------:", "-------------:", "----------:", "--------------------------"
+  printf "| %-46s | %12s | %12s | %9s | %-30s |\n", "benchmark (median of 5)", "real", "CPU", "MB/s", "notes"
+  printf "|%s|%s|%s|%s|%s|\n", "------------------------------------------------", "-------------:", "-------------:", "----------:", "--------------------------------"
   for (k = 1; k <= n; k++) {
     b = order[k]
-    printf "| %-46s | %9s %-2s | %9s %-2s | %9s | %-24s |\n", b, fmt(real[b]), unit[b], fmt(cpu[b]), unit[b], \
+    printf "| %-46s | %9s %-2s | %9s %-2s | %9s | %-30s |\n", b, fmt(real[b]), unit[b], fmt(cpu[b]), unit[b], \
       (mbs[b] == "" ? "" : fmt(mbs[b])), notes[b]
   }
   print ""
@@ -137,6 +142,30 @@ END {
   target_max("roll-out 1000 steps x 3 DOF <= 50 us (10 basis)", "RollOut/basis:10/y", 50, 0)
   target_max("dmp-fit --help start-up <= 10 ms", "Spawn/dmp-fit --help", 10000, 1)
   target_max("dmp-run --help start-up <= 10 ms", "Spawn/dmp-run --help", 10000, 1)
+  print "Simulated world, in-process (CPU time per roll-out or fit; one core):"
+  target_rate("throw-sim >= 10,000 roll-outs/s: simulate_throw", "Throw/simulate/drag:0", 10000, 0, 1)
+  target_rate("  same, --drag", "Throw/simulate/drag:1", 10000, 0, 1)
+  target_rate("  CSV parse + simulate_throw", "Throw/parse+simulate/csv/drag:0", 10000, 0, 1)
+  target_rate("  CSV parse + simulate_throw, --drag", "Throw/parse+simulate/csv/drag:1", 10000, 0, 1)
+  target_rate("  binary parse + simulate_throw, --drag", "Throw/parse+simulate/binary/drag:1", 10000, 0, 1)
+  target_rate("cup-sim >= 1,000 roll-outs/s: simulate_cup 1.6 s", "Cup/swing_1.6s", 1000, 0, 1)
+  target_rate("  CSV parse + simulate_cup", "Cup/parse+simulate/csv", 1000, 0, 1)
+  target_rate("track-ball >= 1,000 fits/s: Huber, 3 m throw", "Track/throw3m/huber", 1000, 0, 1)
+  target_rate("  Cauchy", "Track/throw3m/cauchy", 1000, 0, 1)
+  target_rate("  CSV parse + Huber fit", "Track/parse+fit/csv/huber", 1000, 0, 1)
+  target_rate("  --drag model, Huber (measured; no target)", "Track/throw3m/huber/drag", 0, 0, 1)
+  print "Simulated world, end to end (wall time of the tool over a stream through pipes, start-up included):"
+  target_rate("throw-sim >= 10,000 roll-outs/s: 1000 CSV tables", "Pipe/throw-sim x1000/csv", 10000, 1, 1000)
+  target_rate("  same, --drag", "Pipe/throw-sim --drag x1000/csv", 10000, 1, 1000)
+  target_rate("  same, binary tables", "Pipe/throw-sim x1000/binary", 10000, 1, 1000)
+  target_rate("cup-sim >= 1,000 roll-outs/s: 200 swings", "Pipe/cup-sim x200", 1000, 1, 200)
+  target_rate("track-ball >= 1,000 fits/s: 200 tables, Huber", "Pipe/track-ball x200", 1000, 1, 200)
+  print "  The same runs counted in the tool CPU time (user + system; what a core of its own would give):"
+  target_rate("throw-sim, 1000 CSV tables", "Pipe/throw-sim x1000/csv", 10000, 2, 1000)
+  target_rate("  same, --drag", "Pipe/throw-sim --drag x1000/csv", 10000, 2, 1000)
+  target_rate("  same, binary tables", "Pipe/throw-sim x1000/binary", 10000, 2, 1000)
+  target_rate("cup-sim, 200 swings", "Pipe/cup-sim x200", 1000, 2, 200)
+  target_rate("track-ball, 200 tables, Huber", "Pipe/track-ball x200", 1000, 2, 200)
 }
 function verdict(ok) { return ok ? "met" : "NOT met" }
 function missing(label) { printf "  %-52s  (not run)\n", label }
@@ -149,6 +178,23 @@ function target_min(label, b, want) {
   if (!(b in cpu) || mbs[b] == "") { missing(label); return }
   mbs[b] += 0
   printf "  %-52s  %8s MB/s   %s\n", label, fmt(mbs[b]), verdict(mbs[b] >= want)
+}
+# A rate target: `per` roll-outs in one run of benchmark b; prints the time per
+# roll-out and the roll-outs per second. clock: 0 CPU time, 1 wall time, 2 the
+# spawned tool CPU time (counter cpu_ms). want_per_s 0: no target, no verdict.
+function target_rate(label, b, want_per_s, clock, per,    t, r, v) {
+  if (!(b in cpu) || (clock == 2 && !(b in toolcpu))) { missing(label); return }
+  t = (clock == 2 ? toolcpu[b] * 1000 : to_us(clock ? real[b] : cpu[b], unit[b])) / per
+  r = t > 0 ? 1e6 / t : 0
+  v = want_per_s > 0 ? verdict(r >= want_per_s) : ""
+  if (t >= 1000) printf "  %-52s  %8s ms     %-7s  (%s/s)\n", label, fmt(t / 1000), v, thousands(r)
+  else printf "  %-52s  %8s us     %-7s  (%s/s)\n", label, fmt(t), v, thousands(r)
+}
+function thousands(v,    s, out) {
+  s = sprintf("%.0f", v)
+  out = ""
+  while (length(s) > 3) { out = "," substr(s, length(s) - 2) out; s = substr(s, 1, length(s) - 3) }
+  return s out
 }
 function target_max(label, b, want_us, wall,    t) {
   if (!(b in cpu)) { missing(label); return }

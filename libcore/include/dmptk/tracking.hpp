@@ -21,7 +21,7 @@ struct TrackOptions {
   // by RK4 at `step`), fitted by Ceres from the drag-free solution.
   bool drag = false;
   Ball ball;
-  double step = 1e-3;
+  double step = 5e-3;
   int max_iterations = 50;
   FlightOptions flight() const;
 };
