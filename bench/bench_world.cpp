@@ -357,7 +357,7 @@ void BM_DragResiduals(benchmark::State& state, bool one_pass) {
     benchmark::DoNotOptimize(r.data());
     benchmark::ClobberMemory();
   }
-  state.SetLabel(std::to_string(n) + " observations, RK4 1 ms");
+  state.SetLabel(std::to_string(n) + " observations, RK4 at the default step");
 }
 
 // track-ball's per-table work: read_table, the n x 3 copy, fit_ballistic, plane_crossing.
