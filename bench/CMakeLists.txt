@@ -2,7 +2,7 @@
 # which expects a Release build.
 find_package(benchmark REQUIRED)
 
-set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup bench_world)
+set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup bench_world bench_generalize)
 foreach(bench ${DMPTK_BENCHMARKS})
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE dmptk benchmark::benchmark)
@@ -16,3 +16,5 @@ target_compile_definitions(bench_startup PRIVATE DMPTK_BENCH_DEFAULT_BIN_DIR="$<
 add_dependencies(bench_startup dmp-fit dmp-run throw-sim cup-sim track-ball)
 # bench_world loads the shipped robot from the source tree (DMPTK_DATA_DIR overrides).
 target_compile_definitions(bench_world PRIVATE DMPTK_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# bench_generalize copies the shipped databases from the source tree (DMPTK_DATA_DIR overrides).
+target_compile_definitions(bench_generalize PRIVATE DMPTK_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

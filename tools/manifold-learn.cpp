@@ -101,8 +101,8 @@ int main(int argc, char** argv) {
         case rate: learn.rate = cli::parse_positive("--rate", optarg); break;
         case perturbation: learn.perturbation = cli::parse_positive("--perturbation", optarg); break;
         case start_opt: start = cli::parse_numbers("--start", optarg, 1, 1000); break;
-        case log: roll.log = cli::output_path(optarg); break;
-        case resume: roll.resume = cli::output_path(optarg); break;
+        case log: roll.log = cli::output_path(optarg, "--log"); break;
+        case resume: roll.resume = cli::output_path(optarg, "--resume"); break;
         case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
     if (db.empty()) throw_usage("--db DIR is required");
     if (target_text.empty()) throw_usage("--target is required");
     if (roll.environment.empty()) throw_usage("--env CMD is required");
+    if (output != "-" && (output == roll.log || output == roll.resume))
+      throw_usage("-o and the log name the same file");
     model.finish();
     generalize.fit = model.fit;
     Target target = Target::parse(target_text, weights_text);

@@ -40,12 +40,14 @@ Environment::Environment(std::string command, double timeout) : command_(std::mo
   const pid_t pid = ::fork();
   if (pid < 0) throw_data("", "cannot start the environment: " + errno_text());
   if (pid == 0) {
+    ::setpgid(0, 0);  // its own process group: stopping it stops a pipeline's every process
     ::dup2(in_pair[1], STDIN_FILENO);
     ::dup2(out_pipe[1], STDOUT_FILENO);
     ::execl("/bin/sh", "sh", "-c", command_.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   pid_ = pid;
+  ::setpgid(pid, pid);  // (also here: whichever runs first)
   ::close(in_pair[1]);
   ::close(out_pipe[1]);
   to_ = in_pair[0];
@@ -65,10 +67,8 @@ void Environment::stop() {
       done = ::waitpid(pid_, &status, WNOHANG) == pid_;
       if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    if (!done) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status, 0);
-    }
+    ::kill(-pid_, SIGKILL);  // the group: children of a script or pipeline too
+    if (!done) ::waitpid(pid_, &status, 0);
     pid_ = -1;
   }
   if (from_ >= 0) ::close(from_);
@@ -78,7 +78,10 @@ void Environment::stop() {
 void Environment::fail(const std::string& what) {
   const long n = count_;
   stop();
-  throw_data("environment '" + command_ + "'", what + " (roll-out " + std::to_string(n + 1) + ")");
+  std::string shown = what;  // its answer may hold control bytes, even NUL
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  throw_data("environment '" + command_ + "'", shown + " (roll-out " + std::to_string(n + 1) + ")");
 }
 
 std::string Environment::next_line() {
@@ -101,12 +104,19 @@ std::string Environment::next_line() {
     const ssize_t got = ::read(from_, chunk, sizeof chunk);
     if (got < 0 && errno == EINTR) continue;
     if (got <= 0) {
+      // End of its output: it has exited, or will; wait a little (it may also
+      // have closed its output and gone on reading, then stop() kills it).
       int status = 0;
       std::string how = "it closed its output";
-      if (::waitpid(pid_, &status, 0) == pid_) {
-        pid_ = -1;
-        if (WIFEXITED(status)) how = "it exited with status " + std::to_string(WEXITSTATUS(status));
-        else if (WIFSIGNALED(status)) how = "it was killed by signal " + std::to_string(WTERMSIG(status));
+      for (int i = 0; i < 100; ++i) {
+        if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+          ::kill(-pid_, SIGKILL);
+          pid_ = -1;
+          if (WIFEXITED(status)) how = "it exited with status " + std::to_string(WEXITSTATUS(status));
+          else if (WIFSIGNALED(status)) how = "it was killed by signal " + std::to_string(WTERMSIG(status));
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
       fail(how + " after " + std::to_string(count_) + " roll-outs");
     }

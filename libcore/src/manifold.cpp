@@ -114,14 +114,19 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
         step[i] = o.perturbation * range[i];
         Eigen::VectorXd probe = in_domain(q + step);
         if ((probe - q).norm() < 1e-12) probe = in_domain(q - step);
+        if ((probe - q).norm() < 1e-12) continue;  // the hull has no extent here: no information
         const Rollouts::Result rp = run(probe);
-        jacobian.col(i) = (rollouts.targeted(rp.outcome) - measured) / (probe[i] - q[i]);
+        jacobian.col(i) = (rollouts.targeted(rp.outcome) - measured) / (probe - q).squaredNorm() * (probe[i] - q[i]);
       }
     }
+    const Eigen::VectorXd root_weights = target.weights.cwiseSqrt();
     while (!done) {
-      const Eigen::VectorXd residual = target.values - measured;
-      const Eigen::VectorXd dq = jacobian.completeOrthogonalDecomposition().solve(residual);
+      // The step that makes the weighted error vanish under the present Jacobian.
+      const Eigen::VectorXd residual = root_weights.cwiseProduct(target.values - measured);
+      const Eigen::MatrixXd weighted = root_weights.asDiagonal() * jacobian;
+      const Eigen::VectorXd dq = weighted.completeOrthogonalDecomposition().solve(residual);
       const Eigen::VectorXd next = in_domain(q + dq);
+      if ((next - q).norm() <= 1e-12 * std::max(1.0, range.norm())) break;  // it cannot move: stop
       ++best.updates;
       const Rollouts::Result rn = run(next);
       const Eigen::VectorXd measured_next = rollouts.targeted(rn.outcome);

@@ -132,11 +132,11 @@ Rollouts::Rollouts(Options options, Target target, std::vector<std::string> para
       throw_data(options_.resume, std::string("cannot continue the log: ") + std::strerror(errno));
     if (!header_written_ && keep > 0 && ::ftruncate(log_fd_, 0) == 0) ::lseek(log_fd_, 0, SEEK_SET);
   } else if (!options_.log.empty()) {
-    log_fd_ = ::open(options_.log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (log_fd_ < 0 && errno == EEXIST)
+    // Refused now if it exists; created with the first roll-out (a run that
+    // fails before any leaves no empty log behind).
+    if (::access(options_.log.c_str(), F_OK) == 0)
       throw_usage("the log " + options_.log + " exists: continue it with --resume " + options_.log +
                   ", or remove it first (a log is never overwritten)");
-    if (log_fd_ < 0) throw_data(options_.log, std::string("cannot create the log: ") + std::strerror(errno));
   }
 }
 
@@ -151,7 +151,14 @@ Rollouts::~Rollouts() {
 }
 
 void Rollouts::write_header() {
-  if (header_written_ || log_fd_ < 0) return;
+  if (header_written_ || options_.log.empty()) return;
+  if (log_fd_ < 0) {
+    log_fd_ = ::open(options_.log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (log_fd_ < 0 && errno == EEXIST)
+      throw_usage("the log " + options_.log + " exists: continue it with --resume " + options_.log +
+                  ", or remove it first (a log is never overwritten)");
+    if (log_fd_ < 0) throw_data(options_.log, std::string("cannot create the log: ") + std::strerror(errno));
+  }
   std::string text = "# kind=rollout-log\n";
   for (const auto& [k, v] : options_.metadata) text += "# " + k + "=" + v + "\n";
   text += "rollout";
@@ -190,7 +197,7 @@ Rollouts::Result Rollouts::roll_out(const Eigen::VectorXd& parameters, const std
   r.error = target_.error(r.outcome, bound_);
   r.reward = target_.reward(r.error);
   ++count_;
-  if (!r.replayed && log_fd_ >= 0) {
+  if (!r.replayed && !options_.log.empty()) {
     write_header();
     std::string line = std::to_string(count_);
     for (Eigen::Index i = 0; i < p; ++i) line += "," + format_number(parameters[i]);
