@@ -25,7 +25,7 @@ case $1 in -h | --help) usage ;; esac
 build=$1
 shift
 
-programs="bench_table bench_dmp bench_startup bench_world"
+programs="bench_table bench_dmp bench_startup bench_world bench_generalize"
 for p in $programs; do
   if [ ! -x "$build/bench/$p" ]; then
     echo "run.sh: $build/bench/$p not found; configure with -DDMPTK_BENCH=ON and build first" >&2
@@ -166,6 +166,10 @@ END {
   target_rate("  same, binary tables", "Pipe/throw-sim x1000/binary", 10000, 2, 1000)
   target_rate("cup-sim, 200 swings", "Pipe/cup-sim x200", 1000, 2, 200)
   target_rate("track-ball, 200 tables, Huber", "Pipe/track-ball x200", 1000, 2, 200)
+  print "Generalization (one query as dmp-generalize answers it, after start-up):"
+  target_max("query, 4-example throw-db, cache warm <= 1 ms", "Generalize/throw-db/1", 1000, 1)
+  target_max("  same, no cache (hyperparameters fitted; measured)", "Generalize/throw-db/0", 1e12, 1)
+  target_max("query, 10,000 examples, --neighbours 32 <= 10 ms", "Generalize/synthetic-10k/32", 10000, 1)
 }
 function verdict(ok) { return ok ? "met" : "NOT met" }
 function missing(label) { printf "  %-52s  (not run)\n", label }
