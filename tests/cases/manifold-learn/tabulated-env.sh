@@ -1,5 +1,6 @@
-# The environment of this case: a known function of the query, tabulated at
-# the queries the learner must ask for. `points` is CSV: line 1 the outcome's
+# The environment of the numbered cases (each cmd copies it in as env.sh; a
+# file outside a numbered directory is not a case): a known function of the
+# query, tabulated at the queries the learner must ask for. `points` is CSV: line 1 the outcome's
 # header, then one line per query: its parameters, then the outcome's values.
 # The query is read back from the trajectory: the examples of the case's
 # database carry their own query as metadata (lin = s, or lx = x and ly = y),
