@@ -276,14 +276,7 @@ struct TrackScene {
     dmptk::Rng rng(1);
     seen = dmptk::observe_flight(r.release_position, r.release_velocity, r.release_time, r.crossing.time, o.flight,
                                  camera, rng);
-    dmptk::Table obs;
-    obs.set_meta("kind", "observations");
-    obs.set_meta("rate", camera.rate);
-    obs.columns = {"t", "x", "y", "z"};
-    obs.data.resize(seen.t.size(), 4);
-    obs.data.col(0) = seen.t;
-    obs.data.rightCols(3) = seen.xyz;
-    csv = to_bytes(obs, dmptk::TableFormat::text);
+    csv = to_bytes(dmptk::observations_to_table(seen, camera.rate), dmptk::TableFormat::text);
   }
 };
 

@@ -223,14 +223,7 @@ int main(int argc, char** argv) {
         if (!outcome.landed) flight_time = 2 * std::max(0.0, outcome.release_velocity.z() / world.flight.gravity);
         const Observations seen = observe_flight(outcome.release_position, outcome.release_velocity,
                                                  outcome.release_time, flight_time, world.flight, camera, rng);
-        Table obs;
-        obs.set_meta("kind", "observations");
-        obs.set_meta("rate", camera.rate);
-        obs.columns = {"t", "x", "y", "z"};
-        obs.data.resize(seen.t.size(), 4);
-        obs.data.col(0) = seen.t;
-        obs.data.rightCols(3) = seen.xyz;
-        write_table(out, obs, format);
+        write_table(out, observations_to_table(seen, camera.rate), format);
       } else {
         rows.write_row(outcome_row(outcome, world.flight));
       }

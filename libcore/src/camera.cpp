@@ -36,4 +36,15 @@ Observations observe_flight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0
   return out;
 }
 
+Table observations_to_table(const Observations& seen, double rate) {
+  Table obs;
+  obs.set_meta("kind", "observations");
+  obs.set_meta("rate", rate);
+  obs.columns = {"t", "x", "y", "z"};
+  obs.data.resize(seen.t.size(), 4);
+  obs.data.col(0) = seen.t;
+  obs.data.rightCols(3) = seen.xyz;
+  return obs;
+}
+
 }  // namespace dmptk

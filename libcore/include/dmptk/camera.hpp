@@ -6,6 +6,7 @@
 
 #include "dmptk/ballistics.hpp"
 #include "dmptk/rng.hpp"
+#include "dmptk/table.hpp"
 
 #include <Eigen/Core>
 
@@ -28,5 +29,8 @@ struct Observations {
 // target plane (or max_time), the ball seen where the flight puts it.
 Observations observe_flight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, double release_time,
                             double flight_time, const FlightOptions& flight, const CameraOptions& camera, Rng& rng);
+
+// kind=observations, rate=<camera rate>, columns t,x,y,z (what track-ball reads).
+Table observations_to_table(const Observations& seen, double rate);
 
 }  // namespace dmptk
