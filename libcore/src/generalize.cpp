@@ -80,7 +80,11 @@ Table summary_to_table(const ExampleSummary& e) {
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j <= i; ++j) add("a" + std::to_string(i) + "_" + std::to_string(j), e.equations.normal(i, j));
   for (Eigen::Index d = 0; d < e.equations.rhs.cols(); ++d)
-    for (Eigen::Index i = 0; i < n; ++i) add("b" + std::to_string(i) + "." + e.dofs[static_cast<std::size_t>(d)], e.equations.rhs(i, d));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      std::string name = "b";  // (appended, not "b" + ...: GCC 12 warns falsely, -Wrestrict)
+      name.append(std::to_string(i)).append(".").append(e.dofs[static_cast<std::size_t>(d)]);
+      add(std::move(name), e.equations.rhs(i, d));
+    }
   t.data = Eigen::Map<RowMatrix>(row.data(), 1, static_cast<Eigen::Index>(row.size()));
   return t;
 }
@@ -277,7 +281,7 @@ Generalized Generalizer::query(const Eigen::VectorXd& q) const {
   out.extrapolating = !in_convex_hull(s.queries, q, tolerance);
   if (out.extrapolating) {
     std::string text;
-    for (Eigen::Index i = 0; i < q.size(); ++i) text += (i ? "," : "") + format_number(q[i]);
+    for (Eigen::Index i = 0; i < q.size(); ++i) text.append(i ? "," : "").append(format_number(q[i]));
     out.warnings.push_back("the query " + text + " is outside the convex hull of the " +
                            std::to_string(s.examples.size()) + " example queries: extrapolating");
   }

@@ -200,9 +200,9 @@ Rollouts::Result Rollouts::roll_out(const Eigen::VectorXd& parameters, const std
   if (!r.replayed && !options_.log.empty()) {
     write_header();
     std::string line = std::to_string(count_);
-    for (Eigen::Index i = 0; i < p; ++i) line += "," + format_number(parameters[i]);
-    for (Eigen::Index i = 0; i < r.outcome.size(); ++i) line += "," + format_number(r.outcome[i]);
-    line += "," + format_number(r.error) + "," + format_number(r.reward) + "\n";
+    for (Eigen::Index i = 0; i < p; ++i) line.append(",").append(format_number(parameters[i]));
+    for (Eigen::Index i = 0; i < r.outcome.size(); ++i) line.append(",").append(format_number(r.outcome[i]));
+    line.append(",").append(format_number(r.error)).append(",").append(format_number(r.reward)).append("\n");
     write_all(log_fd_, line, options_.log);
   }
   return r;
