@@ -103,26 +103,28 @@ std::string Environment::next_line() {
     char chunk[4096];
     const ssize_t got = ::read(from_, chunk, sizeof chunk);
     if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) {
-      // End of its output: it has exited, or will; wait a little (it may also
-      // have closed its output and gone on reading, then stop() kills it).
-      int status = 0;
-      std::string how = "it closed its output";
-      for (int i = 0; i < 100; ++i) {
-        if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-          ::kill(-pid_, SIGKILL);
-          pid_ = -1;
-          if (WIFEXITED(status)) how = "it exited with status " + std::to_string(WEXITSTATUS(status));
-          else if (WIFSIGNALED(status)) how = "it was killed by signal " + std::to_string(WTERMSIG(status));
-          break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
-      fail(how + " after " + std::to_string(count_) + " roll-outs");
-    }
+    if (got <= 0) fail(ended("it closed its output"));
     buffer_.append(chunk, static_cast<std::size_t>(got));
     if (buffer_.size() > (1u << 24)) fail("its answer is a line of more than 16 MiB");
   }
+}
+
+std::string Environment::ended(const std::string& otherwise) {
+  // It has exited, or is about to: wait a little for its status (it may also
+  // have closed its output and gone on running; then stop() kills it).
+  int status = 0;
+  for (int i = 0; i < 100; ++i) {
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      ::kill(-pid_, SIGKILL);
+      pid_ = -1;
+      std::string how = otherwise;
+      if (WIFEXITED(status)) how = "it exited with status " + std::to_string(WEXITSTATUS(status));
+      else if (WIFSIGNALED(status)) how = "it was killed by signal " + std::to_string(WTERMSIG(status));
+      return how + " after " + std::to_string(count_) + " roll-outs";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return otherwise + " after " + std::to_string(count_) + " roll-outs";
 }
 
 Eigen::VectorXd Environment::roll_out(const Table& trajectory) {
@@ -134,16 +136,7 @@ Eigen::VectorXd Environment::roll_out(const Table& trajectory) {
   for (std::size_t sent = 0; sent < data.size();) {
     const ssize_t n = ::send(to_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      // It stopped reading: say why, if it has exited.
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_ && WIFEXITED(status)) {
-        pid_ = -1;
-        fail("it exited with status " + std::to_string(WEXITSTATUS(status)) + " after " + std::to_string(count_) +
-             " roll-outs");
-      }
-      fail("cannot send the trajectory: " + errno_text());
-    }
+    if (n < 0) fail(ended("cannot send the trajectory: " + errno_text()));
     sent += static_cast<std::size_t>(n);
   }
   // Header (comments, then the column names) before the first row; blank lines are skipped.

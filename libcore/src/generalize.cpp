@@ -78,7 +78,11 @@ Table summary_to_table(const ExampleSummary& e) {
   for (const auto& [k, v] : e.parameters) add("p." + k, v);
   const Eigen::Index n = e.equations.normal.rows();
   for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j <= i; ++j) add("a" + std::to_string(i) + "_" + std::to_string(j), e.equations.normal(i, j));
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      std::string name = "a";
+      name.append(std::to_string(i)).append("_").append(std::to_string(j));
+      add(std::move(name), e.equations.normal(i, j));
+    }
   for (Eigen::Index d = 0; d < e.equations.rhs.cols(); ++d)
     for (Eigen::Index i = 0; i < n; ++i) {
       std::string name = "b";  // (appended, not "b" + ...: GCC 12 warns falsely, -Wrestrict)

@@ -77,9 +77,10 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
     }
     if (success || best.rollouts >= o.max_rollouts) done = true;
     if (progress) {
-      std::string text = "roll-out " + std::to_string(rollouts.count()) + (r.replayed ? " (from the log)" : "") + ": q =";
-      for (Eigen::Index i = 0; i < q.size(); ++i) text += " " + format_number(q[i]);
-      text += ", error " + format_number(r.error) + (success ? ", reached" : "");
+      std::string text = "roll-out ";
+      text.append(std::to_string(rollouts.count())).append(r.replayed ? " (from the log)" : "").append(": q =");
+      for (Eigen::Index i = 0; i < q.size(); ++i) text.append(" ").append(format_number(q[i]));
+      text.append(", error ").append(format_number(r.error)).append(success ? ", reached" : "");
       progress(text);
     }
     return r;

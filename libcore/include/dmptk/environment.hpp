@@ -33,6 +33,7 @@ class Environment {
  private:
   std::string next_line();  // one line of the environment's output, or throws
   [[noreturn]] void fail(const std::string& what);
+  std::string ended(const std::string& otherwise);  // why its output or input closed
   void stop();
   std::string command_;
   double timeout_;
