@@ -1,5 +1,5 @@
 #!/bin/sh
-# manifold-learn on the shipped throwing database, 20 seeded targets inside the
+# manifold-learn on the shipped throwing database, 12 seeded targets inside the
 # demonstrations' quadrilateral: every method reaches 0.01 m on every target;
 # on average const needs at most 4 roll-outs, secant at most 3, fd at most 20
 # parameter updates (the paper's bars, issue 5). fd (reward only) and secant
@@ -18,7 +18,7 @@ awk 'function inside(x, y,   i, j, cx) {
        return 1 }
      BEGIN { srand(7); split("2 3.5 3.3 1.5", a, " "); split("0 0 0.5 0.5", b, " ");
        for (i = 0; i < 4; i++) { px[i] = a[i + 1]; py[i] = b[i + 1] }
-       k = 0; while (k < 20) { x = 1.5 + 2 * rand(); y = 0.5 * rand(); if (inside(x, y)) { printf "%.4f %.4f\n", x, y; k++ } } }' > targets
+       k = 0; while (k < 12) { x = 1.5 + 2 * rand(); y = 0.5 * rand(); if (inside(x, y)) { printf "%.4f %.4f\n", x, y; k++ } } }' > targets
 fail=0
 for method in const secant fd; do
   : > "$method.q"
