@@ -3,11 +3,8 @@
 # demonstrations, a 1-D query): caught within 3 roll-outs with the 0.37 m
 # string, within 7 with the paper's shortened 0.35 m string.
 set -eu
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-cd "$scratch"
-cp -r "$DMPTK_SOURCE/data/cup-db" db
-rm -rf db/cache
+. "$DMPTK_SOURCE/tests/pipeline/lib.sh"
+scratch_with_db cup-db
 fail=0
 for case in "0.37 3" "0.35 7"; do
   set -- $case

@@ -5,11 +5,8 @@
 # 4 roll-outs on average over 20 targets. Prints the true landing errors of
 # the learned throws (thrown again without noise).
 set -eu
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-cd "$scratch"
-cp -r "$DMPTK_SOURCE/data/throw-db" db
-rm -rf db/cache
+. "$DMPTK_SOURCE/tests/pipeline/lib.sh"
+scratch_with_db throw-db
 awk 'BEGIN { srand(11); k = 0; while (k < 20) { x = 2.0 + 1.3 * rand(); y = 0.05 + 0.4 * rand(); printf "%.4f %.4f\n", x, y; k++ } }' > targets
 i=0
 while read -r x y; do

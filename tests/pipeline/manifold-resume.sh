@@ -3,11 +3,8 @@
 # exactly the same result (bytes) as an uninterrupted run; so does one whose
 # log was cut in the middle of a line.
 set -eu
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-cd "$scratch"
-cp -r "$DMPTK_SOURCE/data/throw-db" db
-rm -rf db/cache
+. "$DMPTK_SOURCE/tests/pipeline/lib.sh"
+scratch_with_db throw-db
 run() { manifold-learn -q --db db --target x=2.9,y=0.35 --env "$1" --method fd --precision 0.002 "$@"; }
 # A slow environment: each answer takes 30 ms longer, so a kill lands mid-run.
 cat > slow.sh <<'SH'

@@ -7,11 +7,8 @@
 # (each is within the precision of the target), and their queries to 0.04.
 # (bench/sample-efficiency.sh gives the table over 100 targets.)
 set -eu
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-cd "$scratch"
-cp -r "$DMPTK_SOURCE/data/throw-db" db
-rm -rf db/cache
+. "$DMPTK_SOURCE/tests/pipeline/lib.sh"
+scratch_with_db throw-db
 awk 'function inside(x, y,   i, j, cx) {
        for (i = 0; i < 4; i++) { j = (i + 1) % 4;
          cx = (px[j] - px[i]) * (y - py[i]) - (py[j] - py[i]) * (x - px[i]); if (cx <= 0) return 0 }

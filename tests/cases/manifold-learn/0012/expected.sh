@@ -1,14 +1,4 @@
 # sh expected.sh > expout: the closed form of 0001 (eq. (14), alpha = 1,
-# o(s) = s/2 + 1/4), with one trajectory made.
-awk 'BEGIN {
-  print "status 0"
-  print "# kind=rollout-log"; print "# tool=manifold-learn"; print "# db=db"
-  print "# target=s=0.625"; print "# method=const"; print "rollout,p.s,s,error,reward"
-  s = 0.625
-  for (m = 1; m <= 4; m++) {
-    o = s / 2 + 0.25; e = 0.625 - o
-    printf "%d,%.17g,%.17g,%.17g,%.17g\n", m, s, o, e, exp(-e)
-    last = s; err = e; s += e
-  }
-  printf "learned_error,%.17g\nreached,1\nrollouts,4\nupdates,3\nquery,%.17g\n1\n", err, last
-}'
+# o(s) = s/2 + 1/4), with one trajectory made (the last line: 1, not 4).
+echo "status 0"
+sh "$(dirname "$0")/../0001/expected.sh" | sed '$s/^4$/1/'

@@ -1,0 +1,11 @@
+# Sourced by the pipeline tests: work in a scratch directory (removed on exit)
+# holding a copy of a shipped database as ./db, without its cache, so that a
+# test never writes into the source tree.
+# Usage: . "$DMPTK_SOURCE/tests/pipeline/lib.sh"; scratch_with_db throw-db
+scratch_with_db() {
+  scratch=$(mktemp -d)
+  trap 'rm -rf "$scratch"' EXIT
+  cd "$scratch"
+  cp -r "$DMPTK_SOURCE/data/$1" db
+  rm -rf db/cache
+}
