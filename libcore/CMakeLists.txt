@@ -2,6 +2,7 @@ add_library(dmptk SHARED
   src/ballistics.cpp
   src/camera.cpp
   src/cli.cpp
+  src/cmaes.cpp
   src/cup.cpp
   src/database.cpp
   src/differentiate.cpp
@@ -16,11 +17,14 @@ add_library(dmptk SHARED
   src/io.cpp
   src/kinematics.cpp
   src/manifold.cpp
+  src/policy_search.cpp
+  src/power.cpp
   src/rng.cpp
   src/rollouts.cpp
   src/rollout.cpp
   src/table.cpp
   src/table_io.cpp
+  src/theta.cpp
   src/throw_plan.cpp
   src/throwing.cpp
   src/tracking.cpp

@@ -1,4 +1,4 @@
-set(DMPTK_TOOLS dmp-fit dmp-run dmp-db dmp-generalize manifold-learn throw-sim track-ball cup-sim)
+set(DMPTK_TOOLS dmp-fit dmp-run dmp-db dmp-generalize manifold-learn power-learn throw-sim track-ball cup-sim)
 foreach(tool ${DMPTK_TOOLS})
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE dmptk)

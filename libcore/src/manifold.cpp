@@ -3,7 +3,6 @@
 #include "dmptk/error.hpp"
 #include "dmptk/hull.hpp"
 #include "dmptk/io.hpp"
-#include "dmptk/rollout.hpp"
 
 #include <Eigen/QR>
 
@@ -11,18 +10,6 @@
 #include <limits>
 
 namespace dmptk {
-
-namespace {
-
-double sample_dt_of(const Dmp& dmp, double dt) {
-  if (dt > 0) return dt;
-  for (const auto& [k, v] : dmp.extra_metadata)
-    if (k == "sample_dt")
-      if (auto n = parse_number(v); n && *n > 0) return *n;
-  return 0.002;
-}
-
-}  // namespace
 
 ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::MatrixXd& domain,
                                  const std::vector<std::string>& names, const Eigen::VectorXd& initial,
@@ -49,26 +36,14 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
   ManifoldResult best;
   best.error = std::numeric_limits<double>::infinity();
   bool done = false;
-  int success_column = -1;
+  Goal goal(o.precision, o.success);
   Integrator integrator;
   auto run = [&](const Eigen::VectorXd& q) {
     Generalized g = generalizer.query(q);
     const Dmp dmp = g.dmp;
-    const Rollouts::Result r = rollouts.roll_out(q, [&] {
-      RollOutOptions roll;
-      roll.dt = sample_dt_of(dmp, o.dt);
-      Trajectory tr;
-      integrator.roll_out(dmp, roll, tr);
-      return trajectory_to_table(tr);
-    });
+    const Rollouts::Result r = rollouts.roll_out(q, [&] { return movement_table(integrator, dmp, o.dt); });
     ++best.rollouts;
-    if (!o.success.empty() && success_column < 0) {
-      const auto& cols = rollouts.outcome_columns();
-      for (std::size_t i = 0; i < cols.size(); ++i)
-        if (cols[i] == o.success) success_column = static_cast<int>(i);
-      if (success_column < 0) throw_usage("--success: the environment's outcome has no column '" + o.success + "'");
-    }
-    const bool success = success_column >= 0 ? r.outcome[success_column] != 0 : r.error <= o.precision;
+    const bool success = goal.reached(rollouts, r);
     if (success || (!best.reached && r.error < best.error)) {
       best.query = q;
       best.dmp = dmp;
@@ -160,7 +135,7 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
       // the gradient at its present slope: error / |grad error|, with
       // grad error = (de/dr) grad r from the reward's shape.
       const double error = r.error;
-      const double de_dr = target.reward_shape == Target::Reward::exp ? -1 / r.reward : -1 / (r.reward * r.reward);
+      const double de_dr = target.reward_scale * (target.reward_shape == Target::Reward::exp ? -1 / r.reward : -1 / (r.reward * r.reward));
       const Eigen::VectorXd grad_error = de_dr * gradient;
       if (!(grad_error.squaredNorm() > 0)) break;
       const Eigen::VectorXd next = in_domain(q - alpha * error * grad_error / grad_error.squaredNorm());

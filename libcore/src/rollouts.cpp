@@ -80,7 +80,10 @@ double Target::error(const Eigen::VectorXd& outcome, const std::vector<int>& bou
   return std::sqrt(sum);
 }
 
-double Target::reward(double e) const { return reward_shape == Reward::exp ? std::exp(-e) : 1 / (1 + e); }
+double Target::reward(double e) const {
+  const double x = e / reward_scale;
+  return reward_shape == Reward::exp ? std::exp(-x) : 1 / (1 + x);
+}
 
 Rollouts::Rollouts(Options options, Target target, std::vector<std::string> parameter_names)
     : options_(std::move(options)), target_(std::move(target)), parameter_names_(std::move(parameter_names)) {
@@ -206,6 +209,32 @@ Rollouts::Result Rollouts::roll_out(const Eigen::VectorXd& parameters, const std
     write_all(log_fd_, line, options_.log);
   }
   return r;
+}
+
+bool Goal::reached(const Rollouts& rollouts, const Rollouts::Result& r) {
+  if (success_.empty()) return r.error <= precision_;
+  if (column_ < 0) {
+    const auto& cols = rollouts.outcome_columns();
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (cols[i] == success_) column_ = static_cast<int>(i);
+    if (column_ < 0) throw_usage("--success: the environment's outcome has no column '" + success_ + "'");
+  }
+  return r.outcome[column_] != 0;
+}
+
+Table movement_table(Integrator& integrator, const Dmp& dmp, double dt) {
+  RollOutOptions roll;
+  roll.dt = 0.002;
+  if (dt > 0) {
+    roll.dt = dt;
+  } else {
+    for (const auto& [k, v] : dmp.extra_metadata)
+      if (k == "sample_dt")
+        if (auto n = parse_number(v); n && *n > 0) roll.dt = *n;
+  }
+  Trajectory trajectory;
+  integrator.roll_out(dmp, roll, trajectory);
+  return trajectory_to_table(trajectory);
 }
 
 }  // namespace dmptk

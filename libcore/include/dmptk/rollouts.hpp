@@ -3,7 +3,9 @@
 // log as each completes, and replayed from that log on --resume.
 #pragma once
 
+#include "dmptk/dmp.hpp"
 #include "dmptk/environment.hpp"
+#include "dmptk/rollout.hpp"
 #include "dmptk/table.hpp"
 
 #include <Eigen/Core>
@@ -17,13 +19,15 @@
 namespace dmptk {
 
 // --target c=v[,c=v...] over outcome columns, --weights c=w[,...] (default 1):
-// error = sqrt(sum_c w_c (outcome_c - target_c)^2); reward r = exp(-error) as in
-// the paper (section V), or 1 / (1 + error).
+// error = sqrt(sum_c w_c (outcome_c - target_c)^2); reward r = exp(-error / s)
+// as in the paper (section V, s = 1), or 1 / (1 + error / s); s: reward_scale.
+// Both are positive, as PoWER needs.
 struct Target {
   enum class Reward { exp, inverse };
   std::vector<std::string> columns;
   Eigen::VectorXd values, weights;
   Reward reward_shape = Reward::exp;
+  double reward_scale = 1;
 
   static Target parse(std::string_view target, std::string_view weights);
   // Positions of the target's columns among the outcome's; a usage error names a missing one.
@@ -77,5 +81,23 @@ class Rollouts {
   bool header_written_ = false;
   long count_ = 0;
 };
+
+// When a learner stops: the error is at most `precision`, or, when `success`
+// names an outcome column, that column is nonzero (e.g. caught).
+class Goal {
+ public:
+  Goal(double precision, std::string success) : precision_(precision), success_(std::move(success)) {}
+  // A usage error when the outcome has no column `success`.
+  bool reached(const Rollouts& rollouts, const Rollouts::Result& result);
+
+ private:
+  double precision_;
+  std::string success_;
+  int column_ = -1;
+};
+
+// The trajectory a roll-out of `dmp` sends: integrated at `dt`, or, when dt <=
+// 0, at the DMP's sample_dt metadata (0.002 s without it).
+Table movement_table(Integrator& integrator, const Dmp& dmp, double dt);
 
 }  // namespace dmptk

@@ -1,0 +1,181 @@
+// power-learn: stage 3 (section IV): reinforcement learning of the DMP's
+// parameters theta themselves, by PoWER (eq. 13) or CMA-ES.
+#include "dmptk/cli.hpp"
+#include "dmptk/policy_search.hpp"
+#include "dmptk/table_io.hpp"
+
+#include <getopt.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace {
+
+const char* help_text = R"(Usage: power-learn --target C=V[,C=V...] --env CMD [OPTIONS] [FILE]
+Learn the parameters theta of the movement in FILE (a dmp table of one row;
+default standard input) by reinforcement learning, until the environment
+CMD's outcome meets the target; write the best movement as a dmp row.
+
+  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25,angle=-1.2
+      --weights C=W[,...]  weights of the target's columns in the error (default 1)
+      --reward SHAPE       exp (default, r = exp(-error/S) as in the paper) or
+                           inverse (r = 1/(1+error/S))
+      --reward-scale S     S above (default 1)
+  -e, --env CMD            the environment, run once as /bin/sh -c CMD
+      --env-timeout S      seconds to wait for each outcome (default 60)
+  -m, --method M           power (default, eq. 13) or cmaes
+  -l, --learn G[,G...]     the parameter groups learned: w (shape weights), g
+                           (goals), tau, or a parameter of the movement such as
+                           release (default w,g,tau)
+      --sigma G=F[,...]    exploration of group G: F times its scale (defaults
+                           w=0.1, others 0.02)
+      --decay D            PoWER: sigma shrinks by D per update (default 1)
+      --adapt-variance     PoWER: sigma from the best roll-outs instead (clipped)
+      --sigma-clip LO,HI   the adapted sigma's bounds, times the initial sigma
+                           (default 0.05,2)
+      --best N             PoWER: the importance sampler's roll-outs (default 10)
+      --rollouts-per-update K  PoWER: roll-outs between updates (default 1)
+      --population L       CMA-ES: candidates per generation (default 4+3 ln n)
+  -s, --seed N             seed of the exploration (default 1)
+      --precision E        stop when the error is at most E (default 0.01)
+      --success C          stop instead when outcome column C is nonzero (e.g. caught)
+      --max-rollouts N     stop after N roll-outs (default 200)
+      --log FILE           append every roll-out to FILE as it completes (never
+                           overwrites an existing FILE)
+      --resume FILE        continue the run logged in FILE: its roll-outs are
+                           not repeated, new ones are appended to it
+      --dt DT              sample interval of the roll-outs (default: the
+                           movement's sample_dt)
+  -o, --output FILE        write the learned dmp row to FILE (atomically)
+      --binary             write a binary table
+  -q, --quiet              no progress or summary on standard error
+  -h, --help               show this help and exit
+  -V, --version            show the version and exit
+
+Progress goes to standard error when it is a terminal. See power-learn(1).
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return dmptk::cli::run("power-learn", [&] {
+    using namespace dmptk;
+    PolicySearchOptions learn;
+    Rollouts::Options roll;
+    std::string target_text, weights_text, success, output = "-";
+    std::vector<std::string> groups = {"w", "g", "tau"};
+    Target::Reward reward = Target::Reward::exp;
+    double reward_scale = 1;
+    bool quiet = false;
+    TableFormat format = TableFormat::text;
+    enum { weights = 256, reward_opt, reward_scale_opt, env_timeout, sigma, decay, adapt, clip, best, per_update,
+           population, precision, success_opt, max_rollouts, log, resume, dt, binary };
+    const option longs[] = {
+        {"target", required_argument, nullptr, 't'},        {"weights", required_argument, nullptr, weights},
+        {"reward", required_argument, nullptr, reward_opt}, {"reward-scale", required_argument, nullptr, reward_scale_opt},
+        {"env", required_argument, nullptr, 'e'},           {"env-timeout", required_argument, nullptr, env_timeout},
+        {"method", required_argument, nullptr, 'm'},        {"learn", required_argument, nullptr, 'l'},
+        {"sigma", required_argument, nullptr, sigma},       {"decay", required_argument, nullptr, decay},
+        {"adapt-variance", no_argument, nullptr, adapt},    {"sigma-clip", required_argument, nullptr, clip},
+        {"best", required_argument, nullptr, best},         {"rollouts-per-update", required_argument, nullptr, per_update},
+        {"population", required_argument, nullptr, population}, {"seed", required_argument, nullptr, 's'},
+        {"precision", required_argument, nullptr, precision}, {"success", required_argument, nullptr, success_opt},
+        {"max-rollouts", required_argument, nullptr, max_rollouts}, {"log", required_argument, nullptr, log},
+        {"resume", required_argument, nullptr, resume},     {"dt", required_argument, nullptr, dt},
+        {"output", required_argument, nullptr, 'o'},        {"binary", no_argument, nullptr, binary},
+        {"quiet", no_argument, nullptr, 'q'},               {"help", no_argument, nullptr, 'h'},
+        {"version", no_argument, nullptr, 'V'},             {nullptr, 0, nullptr, 0}};
+    opterr = 0;
+    for (int c; (c = getopt_long(argc, argv, ":t:e:m:l:s:o:qhV", longs, nullptr)) != -1;) {
+      switch (c) {
+        case 't': target_text = optarg; break;
+        case weights: weights_text = optarg; break;
+        case reward_opt: reward = static_cast<Target::Reward>(cli::parse_choice("--reward", optarg, {"exp", "inverse"})); break;
+        case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
+        case 'e': roll.environment = optarg; break;
+        case env_timeout: roll.timeout = cli::parse_positive("--env-timeout", optarg); break;
+        case 'm': learn.method = static_cast<PolicyMethod>(cli::parse_choice("--method", optarg, {"power", "cmaes"})); break;
+        case 'l': groups = cli::parse_names("--learn", optarg); break;
+        case sigma:
+          for (const auto& [group, fraction] : cli::parse_assignments("--sigma", optarg)) {
+            if (!(fraction > 0)) throw_usage("--sigma: the fraction of '" + group + "' must be positive");
+            learn.sigma.push_back({group, fraction});
+          }
+          break;
+        case decay:
+          learn.power.decay = cli::parse_positive("--decay", optarg);
+          if (learn.power.decay > 1) throw_usage("--decay must be at most 1");
+          break;
+        case adapt: learn.power.adapt_variance = true; break;
+        case clip: {
+          const std::vector<double> v = cli::parse_numbers("--sigma-clip", optarg, 2, 2);
+          if (!(v[0] > 0 && v[0] <= v[1])) throw_usage("--sigma-clip needs 0 < LO <= HI");
+          learn.power.min_sigma = v[0];
+          learn.power.max_sigma = v[1];
+          break;
+        }
+        case best: learn.power.best = cli::parse_int("--best", optarg, 1, 1000000); break;
+        case per_update: learn.rollouts_per_update = cli::parse_int("--rollouts-per-update", optarg, 1, 1000000); break;
+        case population: learn.population = cli::parse_int("--population", optarg, 2, 1000000); break;
+        case 's': learn.seed = cli::parse_seed("--seed", optarg); break;
+        case precision: learn.precision = cli::parse_positive("--precision", optarg); break;
+        case success_opt:
+          if (!valid_name(optarg)) throw_usage("--success: '" + std::string(optarg) + "' is not a column name");
+          learn.success = optarg;
+          break;
+        case max_rollouts: learn.max_rollouts = cli::parse_int("--max-rollouts", optarg, 1, 1000000000); break;
+        case log: roll.log = cli::output_path(optarg, "--log"); break;
+        case resume: roll.resume = cli::output_path(optarg, "--resume"); break;
+        case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
+        case 'o': output = cli::output_path(optarg); break;
+        case binary: format = TableFormat::binary; break;
+        case 'q': quiet = true; break;
+        case 'h': std::fputs(help_text, stdout); return 0;
+        case 'V': cli::print_version(); return 0;
+        default: cli::bad_option(c, argv, longs);
+      }
+    }
+    if (target_text.empty()) throw_usage("--target is required");
+    if (roll.environment.empty()) throw_usage("--env CMD is required");
+    if (output != "-" && (output == roll.log || output == roll.resume))
+      throw_usage("-o and the log name the same file");
+    Target target = Target::parse(target_text, weights_text);
+    target.reward_shape = reward;
+    target.reward_scale = reward_scale;
+
+    Input in = Input::open(cli::single_input(argc, argv, optind));
+    const std::vector<Table> tables = read_tables(in);
+    if (tables.size() != 1) throw_data(in.name(), "power-learn takes one dmp table (this input has " + std::to_string(tables.size()) + ")");
+    const std::vector<Dmp> dmps = dmps_from_table(tables[0]);
+    if (dmps.size() != 1) throw_data(tables[0].origin, "power-learn takes one dmp row (this table has " + std::to_string(dmps.size()) + ")");
+    const Dmp& start = dmps[0];
+    start.check(tables[0].origin);
+    const ThetaLayout layout(start, groups);
+
+    const char* method = learn.method == PolicyMethod::power ? "power" : "cmaes";
+    std::string learned_groups;
+    for (const auto& g : groups) learned_groups.append(learned_groups.empty() ? "" : ",").append(g);
+    roll.metadata = {{"tool", "power-learn"}, {"target", target_text}, {"method", method},
+                     {"learn", learned_groups}, {"seed", std::to_string(learn.seed)}};
+    Rollouts rollouts(roll, target, layout.names());
+    const bool show = !quiet && ::isatty(STDERR_FILENO);
+    const PolicySearchResult result = search_policy(start, layout, rollouts, learn, [&](const std::string& line) {
+      if (show) std::fprintf(stderr, "power-learn: %s\n", line.c_str());
+    });
+    Dmp learned = result.dmp;
+    learned.extra_metadata.emplace_back("learned_error", format_number(result.error));
+    learned.extra_metadata.emplace_back("reached", result.reached ? "1" : "0");
+    learned.extra_metadata.emplace_back("rollouts", std::to_string(result.rollouts));
+    learned.extra_metadata.emplace_back("updates", std::to_string(result.updates));
+    learned.extra_metadata.emplace_back("method", method);
+    if (result.mean_error >= 0) learned.extra_metadata.emplace_back("mean_error", format_number(result.mean_error));
+    Output out = Output::open(output);
+    write_table(out, dmps_to_table({learned}), format);
+    out.commit();
+    if (!quiet)
+      std::fprintf(stderr, "power-learn: %s: error %s after %ld roll-outs (%ld updates, %ld parameters)\n",
+                   result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
+                   result.updates, static_cast<long>(layout.size()));
+    return 0;
+  });
+}
