@@ -2,7 +2,7 @@
 # which expects a Release build.
 find_package(benchmark REQUIRED)
 
-set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup bench_world bench_generalize)
+set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup bench_world bench_generalize bench_learner)
 foreach(bench ${DMPTK_BENCHMARKS})
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE dmptk benchmark::benchmark)
@@ -18,3 +18,5 @@ add_dependencies(bench_startup dmp-fit dmp-run throw-sim cup-sim track-ball)
 target_compile_definitions(bench_world PRIVATE DMPTK_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # bench_generalize copies the shipped databases from the source tree (DMPTK_DATA_DIR overrides).
 target_compile_definitions(bench_generalize PRIVATE DMPTK_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# bench_learner needs nothing more; it defines malloc and its family (a counting malloc
+# forwarding to glibc's) for its allocation counters, so it must stay a program of its own.

@@ -14,6 +14,8 @@
 # in-process (bench_world, CPU time per roll-out) and end to end (bench_startup's
 # Pipe/ rows: a stream of tables through the tool's standard input and output,
 # wall time from spawn to exit, start-up included).
+# The stage 3 learners' target (bench_learner) is the learner's own CPU time per
+# roll-out, without the environment.
 set -eu
 
 usage() {
@@ -25,7 +27,7 @@ case $1 in -h | --help) usage ;; esac
 build=$1
 shift
 
-programs="bench_table bench_dmp bench_startup bench_world bench_generalize"
+programs="bench_table bench_dmp bench_startup bench_world bench_generalize bench_learner"
 for p in $programs; do
   if [ ! -x "$build/bench/$p" ]; then
     echo "run.sh: $build/bench/$p not found; configure with -DDMPTK_BENCH=ON and build first" >&2
@@ -118,6 +120,7 @@ function fmt(v) {
   if ("p50_ms" in f) extra = extra "p50 " fmt(f["p50_ms"]) " ms "
   if ("faults" in f) extra = extra "faults/iter " fmt(f["faults"]) " "
   if ("cpu_ms" in f) { extra = extra "tool CPU " fmt(f["cpu_ms"]) " ms "; toolcpu[name] = f["cpu_ms"] + 0 }
+  if ("allocs" in f) extra = extra "allocs/iter " fmt(f["allocs"]) " "
   notes[name] = extra
 }
 END {
@@ -170,6 +173,13 @@ END {
   target_max("query, 4-example throw-db, cache warm <= 1 ms", "Generalize/throw-db/1", 1000, 1)
   target_max("  same, no cache (hyperparameters fitted; measured)", "Generalize/throw-db/0", 1e12, 1)
   target_max("query, 10,000 examples, --neighbours 32 <= 10 ms", "Generalize/synthetic-10k/32", 10000, 1)
+  print "Stage 3 learners (the learner alone per roll-out, no environment; 36 parameters, 1,000 kept):"
+  target_max("PoWER roll-out <= 50 us: explore+add+update, best 10", "Power/rollout/best:10/adapt:0", 50, 0)
+  target_max("  same, --adapt-variance", "Power/rollout/best:10/adapt:1", 50, 0)
+  target_max("  same, --best 100", "Power/rollout/best:100/adapt:0", 50, 0)
+  target_max("  same, --best 100 --adapt-variance", "Power/rollout/best:100/adapt:1", 50, 0)
+  target_rate("  whole runs of 1,000 (build, fresh store, faults)", "Power/run/best:10/adapt:0/fresh:1", 20000, 0, 1000)
+  target_max("CMA-ES roll-out <= 50 us: ask+tell, amortized", "Cmaes/rollout/n:36", 50, 0)
 }
 function verdict(ok) { return ok ? "met" : "NOT met" }
 function missing(label) { printf "  %-52s  (not run)\n", label }

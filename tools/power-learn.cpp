@@ -7,6 +7,7 @@
 #include <getopt.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace {
@@ -38,6 +39,9 @@ CMD's outcome meets the target; write the best movement as a dmp row.
       --population L       CMA-ES: candidates per generation (default 4+3 ln n)
   -s, --seed N             seed of the exploration (default 1)
       --precision E        stop when the error is at most E (default 0.01)
+      --tolerance C[+C...]=T[,...]  stop instead when every group of target
+                           columns is within T of the target (Euclidean), e.g.
+                           x+y=0.01,angle=0.0175
       --success C          stop instead when outcome column C is nonzero (e.g. caught)
       --max-rollouts N     stop after N roll-outs (default 200)
       --log FILE           append every roll-out to FILE as it completes (never
@@ -62,14 +66,14 @@ int main(int argc, char** argv) {
     using namespace dmptk;
     PolicySearchOptions learn;
     Rollouts::Options roll;
-    std::string target_text, weights_text, success, output = "-";
+    std::string target_text, weights_text, tolerance_text, output = "-";
     std::vector<std::string> groups = {"w", "g", "tau"};
     Target::Reward reward = Target::Reward::exp;
     double reward_scale = 1;
     bool quiet = false;
     TableFormat format = TableFormat::text;
     enum { weights = 256, reward_opt, reward_scale_opt, env_timeout, sigma, decay, adapt, clip, best, per_update,
-           population, precision, success_opt, max_rollouts, log, resume, dt, binary };
+           population, precision, tolerance, success_opt, max_rollouts, log, resume, dt, binary };
     const option longs[] = {
         {"target", required_argument, nullptr, 't'},        {"weights", required_argument, nullptr, weights},
         {"reward", required_argument, nullptr, reward_opt}, {"reward-scale", required_argument, nullptr, reward_scale_opt},
@@ -80,13 +84,20 @@ int main(int argc, char** argv) {
         {"best", required_argument, nullptr, best},         {"rollouts-per-update", required_argument, nullptr, per_update},
         {"population", required_argument, nullptr, population}, {"seed", required_argument, nullptr, 's'},
         {"precision", required_argument, nullptr, precision}, {"success", required_argument, nullptr, success_opt},
+        {"tolerance", required_argument, nullptr, tolerance},
         {"max-rollouts", required_argument, nullptr, max_rollouts}, {"log", required_argument, nullptr, log},
         {"resume", required_argument, nullptr, resume},     {"dt", required_argument, nullptr, dt},
         {"output", required_argument, nullptr, 'o'},        {"binary", no_argument, nullptr, binary},
         {"quiet", no_argument, nullptr, 'q'},               {"help", no_argument, nullptr, 'h'},
         {"version", no_argument, nullptr, 'V'},             {nullptr, 0, nullptr, 0}};
+    std::vector<std::string> power_only, cmaes_only;  // given options of one method
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":t:e:m:l:s:o:qhV", longs, nullptr)) != -1;) {
+      const char* name = nullptr;
+      for (const option& o : longs)
+        if (o.name && o.val == c) name = o.name;
+      if (c == decay || c == adapt || c == clip || c == best || c == per_update) power_only.emplace_back(name);
+      if (c == population) cmaes_only.emplace_back(name);
       switch (c) {
         case 't': target_text = optarg; break;
         case weights: weights_text = optarg; break;
@@ -119,6 +130,7 @@ int main(int argc, char** argv) {
         case population: learn.population = cli::parse_int("--population", optarg, 2, 1000000); break;
         case 's': learn.seed = cli::parse_seed("--seed", optarg); break;
         case precision: learn.precision = cli::parse_positive("--precision", optarg); break;
+        case tolerance: tolerance_text = optarg; break;
         case success_opt:
           if (!valid_name(optarg)) throw_usage("--success: '" + std::string(optarg) + "' is not a column name");
           learn.success = optarg;
@@ -136,12 +148,23 @@ int main(int argc, char** argv) {
       }
     }
     if (target_text.empty()) throw_usage("--target is required");
+    if (learn.method == PolicyMethod::power && !cmaes_only.empty())
+      throw_usage("--" + cmaes_only[0] + " is an option of --method cmaes");
+    if (learn.method == PolicyMethod::cmaes && !power_only.empty())
+      throw_usage("--" + power_only[0] + " is an option of --method power");
+    if (learn.power.adapt_variance && learn.power.decay != 1) throw_usage("--decay and --adapt-variance are two schedules of sigma; give one");
+    if (!learn.power.adapt_variance && std::find(power_only.begin(), power_only.end(), "sigma-clip") != power_only.end())
+      throw_usage("--sigma-clip bounds the adapted sigma: it needs --adapt-variance");
     if (roll.environment.empty()) throw_usage("--env CMD is required");
     if (output != "-" && (output == roll.log || output == roll.resume))
       throw_usage("-o and the log name the same file");
     Target target = Target::parse(target_text, weights_text);
     target.reward_shape = reward;
     target.reward_scale = reward_scale;
+    if (!tolerance_text.empty()) {
+      if (!learn.success.empty()) throw_usage("--tolerance and --success are two different goals; give one");
+      learn.tolerances = Goal::parse_tolerances(tolerance_text, target);
+    }
 
     Input in = Input::open(cli::single_input(argc, argv, optind));
     const std::vector<Table> tables = read_tables(in);
@@ -163,6 +186,11 @@ int main(int argc, char** argv) {
       if (show) std::fprintf(stderr, "power-learn: %s\n", line.c_str());
     });
     Dmp learned = result.dmp;
+    std::erase_if(learned.extra_metadata, [](const auto& kv) {  // a learner's, from the start: stale now
+      for (const char* key : {"learned_error", "reached", "rollouts", "updates", "method", "mean_error", "query"})
+        if (kv.first == key) return true;
+      return false;
+    });
     learned.extra_metadata.emplace_back("learned_error", format_number(result.error));
     learned.extra_metadata.emplace_back("reached", result.reached ? "1" : "0");
     learned.extra_metadata.emplace_back("rollouts", std::to_string(result.rollouts));
@@ -173,9 +201,9 @@ int main(int argc, char** argv) {
     write_table(out, dmps_to_table({learned}), format);
     out.commit();
     if (!quiet)
-      std::fprintf(stderr, "power-learn: %s: error %s after %ld roll-outs (%ld updates, %ld parameters)\n",
+      std::fprintf(stderr, "power-learn: %s: error %s after %ld roll-out%s (%ld updates, %ld parameters)\n",
                    result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
-                   result.updates, static_cast<long>(layout.size()));
+                   result.rollouts == 1 ? "" : "s", result.updates, static_cast<long>(layout.size()));
     return 0;
   });
 }

@@ -38,19 +38,24 @@ Cmaes::Cmaes(Eigen::VectorXd mean, Eigen::VectorXd scale, double sigma, int popu
   z_.resize(n_, lambda_);
   y_.resize(n_, lambda_);
   candidate_.resize(n_);
+  scaled_.resize(n_);
   costs_.resize(static_cast<std::size_t>(lambda_));
   order_.resize(static_cast<std::size_t>(lambda_));
 }
 
 const Eigen::VectorXd& Cmaes::ask() {
-  if (asked_ == lambda_) throw_usage("CMA-ES: ask() twice without tell()");
+  if (pending_) throw_usage("CMA-ES: ask() twice without tell()");
+  pending_ = true;
   for (int i = 0; i < n_; ++i) z_(i, asked_) = rng_.normal();
-  y_.col(asked_).noalias() = b_ * eigenvalues_sqrt_.cwiseProduct(z_.col(asked_));
+  scaled_ = eigenvalues_sqrt_.cwiseProduct(z_.col(asked_));
+  y_.col(asked_).noalias() = b_ * scaled_;
   candidate_ = (mean_ + sigma_ * y_.col(asked_)).cwiseProduct(scale_);
   return candidate_;
 }
 
 void Cmaes::tell(double cost) {
+  if (!pending_) throw_usage("CMA-ES: tell() without ask()");
+  pending_ = false;
   costs_[static_cast<std::size_t>(asked_)] = std::isfinite(cost) ? cost : std::numeric_limits<double>::max();
   if (++asked_ == lambda_) update();
 }

@@ -36,12 +36,16 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Ro
   PolicySearchResult best;
   best.dmp = start;
   best.error = std::numeric_limits<double>::infinity();
-  Goal goal(o.precision, o.success);
+  Goal goal(o.precision, o.success, o.tolerances);
   Integrator integrator;
   Dmp dmp = start;
   bool done = false;
-  auto run = [&](const Eigen::VectorXd& theta, const char* what) {
+  Eigen::VectorXd executed;
+  // Runs theta as executed (tau and release within their limits): that is what is logged and kept.
+  auto run = [&](Eigen::VectorXd& theta, const char* what) {
     layout.set(theta, dmp);
+    executed = layout.get(dmp);
+    theta = executed;
     const Rollouts::Result r = rollouts.roll_out(theta, [&] { return movement_table(integrator, dmp, o.dt); });
     ++best.rollouts;
     const bool success = goal.reached(rollouts, r);
@@ -61,7 +65,7 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Ro
     // A return that underflows counts as the smallest positive one (PoWER needs r > 0).
     return std::pair{r.error, std::max(r.reward, std::numeric_limits<double>::min())};
   };
-  const Eigen::VectorXd theta0 = layout.get(start);
+  Eigen::VectorXd theta0 = layout.get(start);
   const Eigen::VectorXd sigma = exploration_sigma(layout, o.sigma);
   const auto [error0, reward0] = run(theta0, "start");
   if (done) return best;

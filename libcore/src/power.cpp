@@ -58,8 +58,10 @@ void Power::update() {
   }
   ++updates_;
   if (options_.adapt_variance) {
-    for (Eigen::Index i = 0; i < sigma_.size(); ++i)
-      sigma_[i] = std::clamp(std::sqrt(spread_[i] / total), options_.min_sigma * sigma0_[i], options_.max_sigma * sigma0_[i]);
+    // Only from a full sample: the spread of the first few roll-outs around theta_0 says little.
+    if (n == static_cast<std::size_t>(options_.best))
+      for (Eigen::Index i = 0; i < sigma_.size(); ++i)
+        sigma_[i] = std::clamp(std::sqrt(spread_[i] / total), options_.min_sigma * sigma0_[i], options_.max_sigma * sigma0_[i]);
   } else {
     sigma_ = sigma0_ * std::pow(options_.decay, static_cast<double>(updates_));
   }

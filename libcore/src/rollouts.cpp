@@ -211,8 +211,45 @@ Rollouts::Result Rollouts::roll_out(const Eigen::VectorXd& parameters, const std
   return r;
 }
 
+std::vector<Goal::Tolerance> Goal::parse_tolerances(std::string_view text, const Target& target) {
+  std::vector<Tolerance> groups;
+  for (const std::string& item : split_commas(text)) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) throw_usage("--tolerance: '" + item + "' is not C[+C...]=T");
+    Tolerance group;
+    std::string_view names = std::string_view(item).substr(0, eq);
+    for (std::size_t from = 0;;) {
+      const std::size_t plus = names.find('+', from);
+      const std::string name(names.substr(from, plus == std::string_view::npos ? std::string_view::npos : plus - from));
+      int at = -1;
+      for (std::size_t c = 0; c < target.columns.size(); ++c)
+        if (target.columns[c] == name) at = static_cast<int>(c);
+      if (at < 0) throw_usage("--tolerance: '" + name + "' is not a column of --target");
+      group.columns.push_back(at);
+      if (plus == std::string_view::npos) break;
+      from = plus + 1;
+    }
+    const auto value = parse_number(std::string_view(item).substr(eq + 1));
+    if (!value || !(*value > 0)) throw_usage("--tolerance: the tolerance of '" + std::string(names) + "' must be a positive number");
+    group.tolerance = *value;
+    groups.push_back(std::move(group));
+  }
+  if (groups.empty()) throw_usage("--tolerance names no columns");
+  return groups;
+}
+
 bool Goal::reached(const Rollouts& rollouts, const Rollouts::Result& r) {
-  if (success_.empty()) return r.error <= precision_;
+  if (success_.empty() && tolerances_.empty()) return r.error <= precision_;
+  if (success_.empty()) {
+    const Eigen::VectorXd measured = rollouts.targeted(r.outcome);
+    const Target& target = rollouts.target();
+    for (const Tolerance& group : tolerances_) {
+      double sum = 0;
+      for (int c : group.columns) sum += (measured[c] - target.values[c]) * (measured[c] - target.values[c]);
+      if (!(std::sqrt(sum) <= group.tolerance)) return false;
+    }
+    return true;
+  }
   if (column_ < 0) {
     const auto& cols = rollouts.outcome_columns();
     for (std::size_t i = 0; i < cols.size(); ++i)

@@ -19,7 +19,9 @@ ThetaLayout::ThetaLayout(const Dmp& start, const std::vector<std::string>& group
         const double rms = start.basis_size() > 0 ? start.w.col(d).norm() / std::sqrt(start.basis_size()) : 0;
         for (int b = 0; b < start.basis_size(); ++b) {
           entries_.push_back({Kind::weight, d, b, gi});
-          names_.push_back("w" + std::to_string(b + 1) + "." + start.dofs[static_cast<std::size_t>(d)]);
+          std::string name = "w";
+          name.append(std::to_string(b + 1)).append(".").append(start.dofs[static_cast<std::size_t>(d)]);
+          names_.push_back(std::move(name));
           scales.push_back(rms > 0 ? rms : 1);
         }
       }
@@ -27,7 +29,7 @@ ThetaLayout::ThetaLayout(const Dmp& start, const std::vector<std::string>& group
       const double amplitude = (start.g - start.y0).cwiseAbs().maxCoeff();
       for (int d = 0; d < start.dof_count(); ++d) {
         entries_.push_back({Kind::goal, d, 0, gi});
-        names_.push_back("g." + start.dofs[static_cast<std::size_t>(d)]);
+        names_.push_back(std::string("g.").append(start.dofs[static_cast<std::size_t>(d)]));
         scales.push_back(amplitude > 0 ? amplitude : 1);
       }
     } else if (group == "tau") {

@@ -37,11 +37,12 @@ class Cmaes {
   double mu_eff_, c_sigma_, d_sigma_, c_c_, c_1_, c_mu_, chi_n_;
   Eigen::VectorXd scale_, mean_, p_sigma_, p_c_, eigenvalues_sqrt_;
   Eigen::MatrixXd c_, b_, z_, y_;  // covariance, its eigenvectors; per candidate: N(0,I) draw, B D z
-  Eigen::VectorXd candidate_;
+  Eigen::VectorXd candidate_, scaled_;
   std::vector<double> costs_;
   std::vector<int> order_;
   double sigma_;
   int asked_ = 0;
+  bool pending_ = false;
   long generation_ = 0;
   Rng rng_;
 };

@@ -37,6 +37,7 @@ struct PolicySearchOptions {
   double precision = 0.01;
   long max_rollouts = 200;
   std::string success;            // as manifold-learn --success
+  std::vector<Goal::Tolerance> tolerances;  // instead of precision, if any
   double dt = -1;                 // roll-out sample interval; <= 0: the DMP's sample_dt
   std::uint64_t seed = 1;
 };

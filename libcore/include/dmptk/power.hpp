@@ -5,7 +5,8 @@
 // relative to the current theta_m. Exploration theta_i = theta_m + eps_i,
 // eps_i ~ N(0, diag(sigma^2)). sigma_m = sigma_0 decay^m, or, with
 // adapt_variance, sigma_{m+1}^2 = sum_j (theta_j - theta_m)^2 r_j / sum_j r_j
-// (Kober & Peters 2011), clipped to [min_sigma, max_sigma] sigma_0.
+// (Kober & Peters 2011), clipped to [min_sigma, max_sigma] sigma_0, once
+// `best` roll-outs are kept.
 #pragma once
 
 #include "dmptk/rng.hpp"

@@ -82,17 +82,28 @@ class Rollouts {
   long count_ = 0;
 };
 
-// When a learner stops: the error is at most `precision`, or, when `success`
-// names an outcome column, that column is nonzero (e.g. caught).
+// When a learner stops: the error is at most `precision`; or, with
+// tolerances, every tolerance group is within its tolerance: a group is
+// target columns joined by '+' (x+y=0.01,angle=0.0175), its deviation the
+// Euclidean norm of theirs; or, when `success` names an outcome column, that
+// column is nonzero (e.g. caught).
 class Goal {
  public:
-  Goal(double precision, std::string success) : precision_(precision), success_(std::move(success)) {}
+  struct Tolerance {
+    std::vector<int> columns;  // positions among the target's columns
+    double tolerance;
+  };
+  Goal(double precision, std::string success, std::vector<Tolerance> tolerances = {})
+      : precision_(precision), success_(std::move(success)), tolerances_(std::move(tolerances)) {}
+  // "C[+C...]=T[,...]" over the target's columns; a usage error otherwise.
+  static std::vector<Tolerance> parse_tolerances(std::string_view text, const Target& target);
   // A usage error when the outcome has no column `success`.
   bool reached(const Rollouts& rollouts, const Rollouts::Result& result);
 
  private:
   double precision_;
   std::string success_;
+  std::vector<Tolerance> tolerances_;
   int column_ = -1;
 };
 
