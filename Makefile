@@ -7,7 +7,7 @@ RELEASE   ?= build/release
 ASAN      ?= build/asan
 PREFIX    ?= /usr/local
 DEPS      := cmake make g++ pkg-config libeigen3-dev libceres-dev liburdfdom-dev \
-             googletest libgtest-dev libgmock-dev libbenchmark-dev mandoc
+             googletest libgtest-dev libgmock-dev libbenchmark-dev mandoc gnuplot-nox
 
 .PHONY: all deps release asan demo test bench clean
 
@@ -33,9 +33,12 @@ asan: deps
 	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDMPTK_SANITIZE=ON -DDMPTK_TESTS=ON -DDMPTK_BENCH=OFF >/dev/null
 	cmake --build $(ASAN) -j $(JOBS)
 
-# The main job on the shipped data.
-demo: release
-	@sh share/demo.sh $(RELEASE)/bin
+# The main job on the shipped data: the three stages for a new throw, and the
+# learning curve as a PNG (builds only the tools, not the benchmarks).
+demo: deps
+	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DDMPTK_TESTS=OFF -DDMPTK_BENCH=ON >/dev/null
+	cmake --build $(RELEASE) -j $(JOBS) --target tools
+	@sh share/demo.sh $(RELEASE)/bin build/demo
 
 # The whole test suite, built with AddressSanitizer and UBSan.
 test: asan

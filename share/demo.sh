@@ -1,26 +1,98 @@
 #!/bin/sh
-# `make demo`: the main job on the shipped data. For now (the foundation):
-# fit each shipped demonstration, integrate the DMP, and print the
-# reproduction error per degree of freedom. Usage: share/demo.sh BIN_DIR
+# `make demo`: the paper's three stages on the shipped data, as a plain
+# pipeline of the tools (the same one README.md shows). A throw at a new
+# target (2.7, 0.15) that must also come down at an impact angle of -1.08
+# rad, 2.9 degrees steeper than any throw the four demonstrations span there:
+#   stage 1  dmp-generalize   the first guess from the database
+#   stage 2  manifold-learn   the query, on the manifold of the examples, to 0.01 m
+#   stage 3  power-learn      all 34 parameters, to 0.01 m and 1 degree
+#   stage 5  dmp-db add       the learned throw joins (a copy of) the database
+# Prints each stage's error and roll-outs, and writes the learning curve as a
+# PNG (gnuplot) whose path it prints. Usage: share/demo.sh BIN_DIR [OUT_DIR]
 set -eu
 bin=$(cd "${1:-build/release/bin}" && pwd)
 PATH=$bin:$PATH
 cd "$(dirname "$0")/.."
-d=data/demos
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-echo "dmptk demo: fit each shipped demonstration with dmp-fit, integrate it with dmp-run"
+root=$(pwd)
+out=${2:-$root/build/demo}
+rm -rf "$out"
+mkdir -p "$out"
+cd "$out"
+x=2.7 y=0.15 angle=-1.08
+run() { printf '$ %s\n' "$*"; sh -c "$*"; }
+# what throw-sim says of a dmp file: position error (m), angle error (deg)
+judge() {
+  dmp-run "$1" | throw-sim | awk -F, -v x=$x -v y=$y -v a=$angle 'NR == 3 {
+    printf "lands at (%.4f, %.4f), %.4f m off; angle %.4f rad, %.2f degrees off\n", $2, $3,
+      sqrt(($2 - x) ^ 2 + ($3 - y) ^ 2), $4, ($4 - a) * 57.29578 }'
+}
+echo "dmptk demo: a throw to ($x, $y) at an impact angle of $angle rad, from the four"
+echo "demonstrations of data/throw-db (a copy in $out/db)"
+cp -r "$root/data/throw-db" db
+rm -rf db/cache
 echo
-for demo in min-jerk overshoot sine-ramp joints-7dof-500hz; do
-  echo "\$ dmp-fit --report $d/$demo.csv | dmp-run > $demo.run.csv"
-  dmp-fit --report "$d/$demo.csv" 2>&1 >"$out/$demo.dmp" | sed 1d
-  dmp-run < "$out/$demo.dmp" > "$out/$demo.run.csv"
-  echo "  ($(grep -vc '^#' "$out/$demo.run.csv") lines of trajectory written)"
-  echo
-done
-echo "\$ dmp-fit --method ceres --report-against $d/noisy-5mm.truth.csv $d/noisy-5mm.csv | dmp-run"
-echo "  (5 mm motion-capture noise; error measured against the noise-free truth)"
-dmp-fit --method ceres --report-against "$d/noisy-5mm.truth.csv" "$d/noisy-5mm.csv" 2>&1 >"$out/noisy.dmp" | sed 1d
+echo "Stage 1: generalize the examples to the new target (eq. 6)"
+run "dmp-generalize --db db --basis 10 --query $x,$y > stage1.dmp"
+echo "  $(judge stage1.dmp)"
 echo
-echo "\$ dmp-fit $d/min-jerk.csv | dmp-run --tau 2.4 --goal x=0.9 | tail -1   # slower, to a new goal"
-dmp-fit "$d/min-jerk.csv" | dmp-run --tau 2.4 --goal x=0.9 | grep . | tail -1
+echo "Stage 2: learn on the manifold of the examples (the query q), to 0.01 m"
+run "manifold-learn -q --db db --basis 10 --target x=$x,y=$y --env throw-sim --log stage2.log > stage2.dmp"
+echo "  $(judge stage2.dmp); $(sed -n 's/^# rollouts=//p' stage2.dmp) roll-outs"
+echo "  (the manifold holds one throw per target: its angle cannot be changed here)"
+echo
+echo "Stage 3: PoWER on all 34 parameters (w, g, tau of 3 joints), to 0.01 m and 1 degree"
+run "power-learn -q --target x=$x,y=$y,angle=$angle --weights angle=16 --reward-scale 0.002 \\
+    --sigma w=0.05,g=0.01,tau=0.01 --tolerance x+y=0.01,angle=0.0174533 --max-rollouts 3000 \\
+    --env throw-sim --log stage3.log < stage2.dmp > stage3.dmp"
+reached=$(sed -n 's/^# reached=//p' stage3.dmp)
+echo "  $(judge stage3.dmp); $(sed -n 's/^# rollouts=//p' stage3.dmp) roll-outs$([ "$reached" = 1 ] || echo ', NOT reached')"
+echo
+echo "Stage 5: the learned throw joins the database"
+run "dmp-run stage3.dmp | dmp-db add db --query $x,$y"
+run "dmp-db list db"
+echo
+# The learning curve: per roll-out, the position and angle error of the best
+# throw so far (by the stage's own error); stage 1 is roll-out 0.
+{
+  echo "rollout,stage,position,angle_deg"
+  dmp-run stage1.dmp | throw-sim | awk -F, -v x=$x -v y=$y -v a=$angle 'NR == 3 { d = $4 - a
+    printf "0,1,%.6g,%.6g\n", sqrt(($2 - x) ^ 2 + ($3 - y) ^ 2), (d < 0 ? -d : d) * 57.29578 }'
+  n2=$(grep -c '^[0-9]' stage2.log)
+  for stage in 2 3; do
+    awk -F, -v s=$stage -v base=$([ $stage = 2 ] && echo 0 || echo "$n2") -v x=$x -v y=$y -v a=$angle '
+      /^#/ { next }
+      $1 == "rollout" { for (c = 1; c <= NF; c++) col[$c] = c; next }
+      { if (best == "" || $(col["error"]) < best) { best = $(col["error"]); d = $(col["angle"]) - a
+          p = sqrt(($(col["x"]) - x) ^ 2 + ($(col["y"]) - y) ^ 2); q = (d < 0 ? -d : d) * 57.29578 }
+        printf "%d,%d,%.6g,%.6g\n", base + $1, s, p, q }' stage$stage.log
+  done
+} > curve.csv
+if command -v gnuplot > /dev/null; then
+  n2=$(grep -c '^[0-9]' stage2.log)
+  gnuplot <<GNUPLOT
+set terminal pngcairo size 900,560 noenhanced
+set output '$out/learning-curve.png'
+set datafile separator ','
+set title 'dmptk demo: a throw to ($x, $y) at $angle rad - the best throw so far'
+set xlabel 'roll-out (stage 1 at 0; stage 2 from 1 to $n2; then stage 3, PoWER)'
+set ylabel 'position error (m)'
+set y2label 'angle error (degrees)'
+set logscale x2
+set logscale y
+set logscale y2
+set xrange [0.5:*]
+set ytics nomirror
+set y2tics
+set key bottom left
+set arrow from $n2.5, graph 0 to $n2.5, graph 1 nohead dt 2 lc rgb 'gray40'
+set label 'stage 2' at 1, graph 0.95
+set label 'stage 3' at $n2 + 2, graph 0.95
+set logscale x
+plot '$out/curve.csv' every ::1 using (\$1 > 0 ? \$1 : 0.6):3 with steps lw 2 lc rgb '#1f77b4' title 'position error (m); 0.01 m is the goal', \
+     '' every ::1 using (\$1 > 0 ? \$1 : 0.6):4 axes x1y2 with steps lw 2 lc rgb '#d62728' title 'angle error (degrees); 1 degree is the goal', \
+     0.01 with lines dt 2 lc rgb '#1f77b4' notitle, 1 axes x1y2 with lines dt 2 lc rgb '#d62728' notitle
+GNUPLOT
+  echo "Learning curve: $out/learning-curve.png (data: $out/curve.csv)"
+else
+  echo "Learning curve data: $out/curve.csv (install gnuplot-nox for the PNG)"
+fi

@@ -1,0 +1,95 @@
+#!/bin/sh
+# The inclination task (issue 6, the paper's Fig. 4): over N seeded random
+# targets (x, y) inside the quadrilateral of the four demonstration targets,
+# an impact angle ANGLE_OFFSET rad (default -0.05: steeper) from the angle of
+# the stage-2 throw there (which the manifold of the demonstrations cannot
+# change: for each (x, y) it holds one throw). Learned with 10 basis
+# functions per joint (34 parameters: w, g, tau of s1, s2, e1), from
+#   power/stage2  PoWER started from manifold-learn's result for (x, y),
+#   power/demo    PoWER started from the nearest demonstration (dmp-fit),
+#   cmaes/stage2  CMA-ES from the stage-2 result, at the same budget.
+# Prints, per learner, the roll-outs needed to reach 0.01 m and 1 degree
+# (both at once, on one roll-out) and the best error so far (position, angle)
+# against roll-outs, mean and standard deviation over the runs. Usage:
+#   sh bench/inclination.sh [BUILD_DIR]   (default build/release)
+# Environment: TARGETS (100), BUDGET (3000 roll-outs), JOBS (2), ANGLE_OFFSET,
+# ANGLE_WEIGHT (16), SIGMA (w=0.05,g=0.01,tau=0.01).
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build/release}
+PATH=$build/bin:$PATH
+export PATH
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+cp -r "$root/data/throw-db" "$scratch/db"
+rm -rf "$scratch/db/cache"
+n=${TARGETS:-100}
+budget=${BUDGET:-3000}
+offset=${ANGLE_OFFSET:--0.05}
+# The learners' settings (see power-learn(1)): the angle weighs 16 (1 degree
+# as 0.07 m: the hard direction gets the selection pressure), a sharp reward,
+# exploration half the default; stop at 0.01 m and 1 degree.
+weight=${ANGLE_WEIGHT:-16}
+sigma=${SIGMA:-w=0.05,g=0.01,tau=0.01}
+learn="--weights angle=$weight --reward-scale 0.002 --sigma $sigma --tolerance x+y=0.01,angle=0.0174533 --max-rollouts $budget"
+awk -v n="$n" 'function inside(x, y,   i, j, cx) {
+       for (i = 0; i < 4; i++) { j = (i + 1) % 4;
+         cx = (px[j] - px[i]) * (y - py[i]) - (py[j] - py[i]) * (x - px[i]); if (cx <= 0) return 0 }
+       return 1 }
+     BEGIN { srand(2012); split("2 3.5 3.3 1.5", a, " "); split("0 0 0.5 0.5", b, " ");
+       for (i = 0; i < 4; i++) { px[i] = a[i + 1]; py[i] = b[i + 1] }
+       k = 0; while (k < n) { x = 1.6 + 1.8 * rand(); y = 0.05 + 0.4 * rand(); if (inside(x, y)) { k++; printf "%d %.4f %.4f\n", k, x, y } } }' > "$scratch/targets"
+# The stage-2 results first (they share the database's cache).
+while read -r i x y; do
+  manifold-learn -q --db "$scratch/db" --basis 10 --target "x=$x,y=$y" --env throw-sim -o "$scratch/stage2-$i.dmp"
+done < "$scratch/targets"
+
+one_target() {  # i x y: three learning runs, one line each: learner rollouts-to-goal, then best errors at checkpoints
+  i=$1 x=$2 y=$3 s=$scratch
+  angle=$(dmp-run < "$s/stage2-$i.dmp" | throw-sim | awk -F, 'NR == 3 { print $4 }')
+  a=$(awk -v a="$angle" -v o="$offset" 'BEGIN { printf "%.6f", a + o }')
+  nearest=$(awk -F, -v x="$x" -v y="$y" '/^[0-9]/ { d = ($2 - x) ^ 2 + ($3 - y) ^ 2; if (best == "" || d < best) { best = d; id = $1 } }
+                                          END { print id }' "$s/db/index.csv")
+  dmp-fit --basis 10 < "$s/db/examples/$nearest.csv" > "$s/demo-$i.dmp"
+  for run in power:stage2 power:demo cmaes:stage2; do
+    method=${run%%:*} start=${run#*:}
+    # shellcheck disable=SC2086
+    power-learn -q $learn --seed "$i" --method "$method" --target "x=$x,y=$y,angle=$a" --env throw-sim \
+      --log "$s/log-$run-$i.csv" -o "$s/out-$run-$i.dmp" < "$s/$start-$i.dmp"
+    awk -F, -v run="$run" -v tx="$x" -v ty="$y" -v ta="$a" -v budget="$budget" '
+      /^#/ { next }
+      $1 == "rollout" { for (c = 1; c <= NF; c++) col[$c] = c; next }
+      { k = $1; p = sqrt(($(col["x"]) - tx) ^ 2 + ($(col["y"]) - ty) ^ 2); q = $(col["angle"]) - ta; q = q < 0 ? -q : q
+        if (k == 1 || p < bp) bp = p; if (k == 1 || q < bq) bq = q
+        if (goal == "" && p <= 0.01 && q <= 0.0174533) goal = k
+        e = sqrt(p * p + q * q); if (k == 1 || e < be) { be = e; bep = p; beq = q }
+        ep[k] = bep; eq[k] = beq; last = k }
+      END { printf "%s %s", run, goal == "" ? "-" : goal
+        for (j = 1; j <= budget; j++) if (j == 1 || j == 10 || j == 30 || j == 100 || j == 300 || j == 1000 || j == 2000 || j == budget) {
+          m = j <= last ? j : last; printf " %.6f %.6f", ep[m], eq[m] }
+        printf "\n" }' "$s/log-$run-$i.csv"
+  done > "$s/result-$i"
+}
+export scratch offset learn budget
+while read -r i x y; do echo "$i $x $y"; done < "$scratch/targets" |
+  xargs -P "${JOBS:-2}" -L 1 sh -c "$(sed -n '/^one_target() {/,/^}/p' "$0"); one_target \"\$@\"" one
+cat "$scratch"/result-* | awk -v budget="$budget" '
+  { run = $1; runs[run]++; if ($2 != "-") { g = $2; s[run] += g; ss[run] += g * g; ok[run]++; v[run, ok[run]] = g }
+    for (c = 0; c < 8; c++) { p = $(3 + 2 * c); q = $(4 + 2 * c); sp[run, c] += p; ssp[run, c] += p * p; sq[run, c] += q; ssq[run, c] += q * q } }
+  function sd(s2, s1, n) { return n > 1 ? sqrt((s2 - s1 * s1 / n) / (n - 1)) : 0 }
+  END {
+    printf "roll-outs to 0.01 m and 1 deg (runs that reached it):\n"
+    printf "%-14s %5s %8s %9s %8s %8s\n", "learner", "runs", "reached", "mean", "sd", "median"
+    for (run in runs) { n = ok[run]
+      # median by insertion sort
+      for (a = 1; a <= n; a++) w[a] = v[run, a]
+      for (a = 2; a <= n; a++) { t = w[a]; for (b = a - 1; b >= 1 && w[b] > t; b--) w[b + 1] = w[b]; w[b + 1] = t }
+      med = n ? (n % 2 ? w[(n + 1) / 2] : (w[n / 2] + w[n / 2 + 1]) / 2) : 0
+      printf "%-14s %5d %8d %9.1f %8.1f %8.1f\n", run, runs[run], n, n ? s[run] / n : 0, sd(ss[run], s[run], n), med }
+    split("1 10 30 100 300 1000 2000 " budget, at, " ")
+    printf "\nbest error so far (position m, angle deg), mean +- sd:\n%-14s", "roll-outs"
+    for (c = 1; c <= 8; c++) printf " %17d", at[c]; printf "\n"
+    for (run in runs) { n = runs[run]; printf "%-14s", run " m"
+      for (c = 0; c < 8; c++) printf " %8.4f+-%-7.4f", sp[run, c] / n, sd(ssp[run, c], sp[run, c], n); printf "\n%-14s", run " deg"
+      for (c = 0; c < 8; c++) printf " %8.3f+-%-7.3f", sq[run, c] / n * 57.29578, sd(ssq[run, c], sq[run, c], n) * 57.29578; printf "\n" }
+  }'
