@@ -33,6 +33,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 add_subdirectory(libcore)
 add_subdirectory(tools)
 add_subdirectory(share)
+include(cmake/install.cmake)
 
 if(DMPTK_TESTS)
   enable_testing()

@@ -7,9 +7,9 @@ RELEASE   ?= build/release
 ASAN      ?= build/asan
 PREFIX    ?= /usr/local
 DEPS      := cmake make g++ pkg-config libeigen3-dev libceres-dev liburdfdom-dev \
-             googletest libgtest-dev libgmock-dev libbenchmark-dev mandoc gnuplot-nox
+             googletest libgtest-dev libgmock-dev libbenchmark-dev mandoc man-db gnuplot-nox
 
-.PHONY: all deps release asan demo test bench clean
+.PHONY: all deps release asan demo test bench install deb clean
 
 all: release
 
@@ -43,6 +43,14 @@ demo: deps
 # The whole test suite, built with AddressSanitizer and UBSan.
 test: asan
 	cd $(ASAN) && ctest --output-on-failure -j $(JOBS)
+
+# Installs under PREFIX (default /usr/local): make install PREFIX=$HOME/.local
+install: release
+	cmake --install $(RELEASE) --prefix $(PREFIX)
+
+# A Debian package of the Release build (build/release/dmptk_*.deb).
+deb: release
+	cd $(RELEASE) && cpack -G DEB
 
 bench: release
 	@sh bench/run.sh $(RELEASE)

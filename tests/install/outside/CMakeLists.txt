@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(dmptk_outside LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(dmptk REQUIRED)
+add_executable(outside main.cpp)
+target_link_libraries(outside PRIVATE dmptk::dmptk)
