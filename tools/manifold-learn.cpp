@@ -25,6 +25,9 @@ meet the target, and write the best movement as a dmp row.
                            inverse (r = 1/(1+error))
   -e, --env CMD            the environment, run once as /bin/sh -c CMD
       --env-timeout S      seconds to wait for each outcome (default 60)
+      --env-restart N      when the environment fails during a roll-out, start
+                           it again and repeat the roll-out, up to N times in a
+                           row (default 0)
   -m, --method M           secant (default), const (eq. 14) or fd (eqs. 10-12)
       --precision E        stop when the error is at most E (default 0.01)
       --success C          stop instead when outcome column C is nonzero (e.g. caught)
@@ -65,12 +68,13 @@ int main(int argc, char** argv) {
     Target::Reward reward = Target::Reward::exp;
     bool quiet = false;
     TableFormat format = TableFormat::text;
-    enum { weights = 256, reward_opt, env_timeout, precision, success_opt, max_rollouts, rate, perturbation, start_opt,
+    enum { weights = 256, reward_opt, env_timeout, env_restart, precision, success_opt, max_rollouts, rate, perturbation, start_opt,
            log, resume, dt, binary };
     const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options({
         {"db", required_argument, nullptr, 'd'},               {"target", required_argument, nullptr, 't'},
         {"weights", required_argument, nullptr, weights},      {"reward", required_argument, nullptr, reward_opt},
         {"env", required_argument, nullptr, 'e'},              {"env-timeout", required_argument, nullptr, env_timeout},
+        {"env-restart", required_argument, nullptr, env_restart},
         {"method", required_argument, nullptr, 'm'},           {"precision", required_argument, nullptr, precision},
         {"success", required_argument, nullptr, success_opt},  {"max-rollouts", required_argument, nullptr, max_rollouts},
         {"rate", required_argument, nullptr, rate},            {"perturbation", required_argument, nullptr, perturbation},
@@ -89,6 +93,7 @@ int main(int argc, char** argv) {
         case reward_opt: reward = static_cast<Target::Reward>(cli::parse_choice("--reward", optarg, {"exp", "inverse"})); break;
         case 'e': roll.environment = optarg; break;
         case env_timeout: roll.timeout = cli::parse_positive("--env-timeout", optarg); break;
+        case env_restart: roll.restarts = cli::parse_int("--env-restart", optarg, 0, 1000000); break;
         case 'm':
           learn.method = static_cast<ManifoldMethod>(cli::parse_choice("--method", optarg, {"fd", "const", "secant"}));
           break;
@@ -143,6 +148,9 @@ int main(int argc, char** argv) {
       for (const auto& w : warnings) std::fprintf(stderr, "manifold-learn: warning: %s\n", w.c_str());
     const char* method = learn.method == ManifoldMethod::fd ? "fd" : learn.method == ManifoldMethod::const_rate ? "const" : "secant";
     roll.metadata = {{"tool", "manifold-learn"}, {"db", db}, {"target", target_text}, {"method", method}};
+    roll.warn = [&](const std::string& what) {
+      if (!quiet) std::fprintf(stderr, "manifold-learn: warning: %s\n", what.c_str());
+    };
     Rollouts rollouts(roll, target, index.query_names);
     learn.success = success;
     const bool show = !quiet && ::isatty(STDERR_FILENO);

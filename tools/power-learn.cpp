@@ -24,6 +24,9 @@ CMD's outcome meets the target; write the best movement as a dmp row.
       --reward-scale S     S above (default 1)
   -e, --env CMD            the environment, run once as /bin/sh -c CMD
       --env-timeout S      seconds to wait for each outcome (default 60)
+      --env-restart N      when the environment fails during a roll-out, start
+                           it again and repeat the roll-out, up to N times in a
+                           row (default 0)
   -m, --method M           power (default, eq. 13) or cmaes
   -l, --learn G[,G...]     the parameter groups learned: w (shape weights), g
                            (goals), tau, or a parameter of the movement such as
@@ -72,12 +75,13 @@ int main(int argc, char** argv) {
     double reward_scale = 1;
     bool quiet = false;
     TableFormat format = TableFormat::text;
-    enum { weights = 256, reward_opt, reward_scale_opt, env_timeout, sigma, decay, adapt, clip, best, per_update,
+    enum { weights = 256, reward_opt, reward_scale_opt, env_timeout, env_restart, sigma, decay, adapt, clip, best, per_update,
            population, precision, tolerance, success_opt, max_rollouts, log, resume, dt, binary };
     const option longs[] = {
         {"target", required_argument, nullptr, 't'},        {"weights", required_argument, nullptr, weights},
         {"reward", required_argument, nullptr, reward_opt}, {"reward-scale", required_argument, nullptr, reward_scale_opt},
         {"env", required_argument, nullptr, 'e'},           {"env-timeout", required_argument, nullptr, env_timeout},
+        {"env-restart", required_argument, nullptr, env_restart},
         {"method", required_argument, nullptr, 'm'},        {"learn", required_argument, nullptr, 'l'},
         {"sigma", required_argument, nullptr, sigma},       {"decay", required_argument, nullptr, decay},
         {"adapt-variance", no_argument, nullptr, adapt},    {"sigma-clip", required_argument, nullptr, clip},
@@ -105,6 +109,7 @@ int main(int argc, char** argv) {
         case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
         case 'e': roll.environment = optarg; break;
         case env_timeout: roll.timeout = cli::parse_positive("--env-timeout", optarg); break;
+        case env_restart: roll.restarts = cli::parse_int("--env-restart", optarg, 0, 1000000); break;
         case 'm': learn.method = static_cast<PolicyMethod>(cli::parse_choice("--method", optarg, {"power", "cmaes"})); break;
         case 'l': groups = cli::parse_names("--learn", optarg); break;
         case sigma:
@@ -180,6 +185,9 @@ int main(int argc, char** argv) {
     for (const auto& g : groups) learned_groups.append(learned_groups.empty() ? "" : ",").append(g);
     roll.metadata = {{"tool", "power-learn"}, {"target", target_text}, {"method", method},
                      {"learn", learned_groups}, {"seed", std::to_string(learn.seed)}};
+    roll.warn = [&](const std::string& what) {
+      if (!quiet) std::fprintf(stderr, "power-learn: warning: %s\n", what.c_str());
+    };
     Rollouts rollouts(roll, target, layout.names());
     const bool show = !quiet && ::isatty(STDERR_FILENO);
     const PolicySearchResult result = search_policy(start, layout, rollouts, learn, [&](const std::string& line) {

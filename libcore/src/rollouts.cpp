@@ -188,8 +188,20 @@ Rollouts::Result Rollouts::roll_out(const Eigen::VectorXd& parameters, const std
     r.replayed = true;
     ++replay_;
   } else {
-    if (!environment_) environment_ = std::make_unique<Environment>(options_.environment, options_.timeout);
-    r.outcome = environment_->roll_out(trajectory());
+    const Table table = trajectory();
+    for (int attempt = 0;; ++attempt) {
+      try {
+        if (!environment_) environment_ = std::make_unique<Environment>(options_.environment, options_.timeout);
+        r.outcome = environment_->roll_out(table);
+        break;
+      } catch (const Error& e) {
+        environment_.reset();  // stopped already; a new one for the next attempt
+        if (attempt >= options_.restarts || e.kind() != ErrorKind::data) throw;
+        if (options_.warn)
+          options_.warn(std::string(e.what()) + "; roll-out " + std::to_string(count_ + 1) + " of the run: starting it again (restart " +
+                        std::to_string(attempt + 1) + " of " + std::to_string(options_.restarts) + ")");
+      }
+    }
     if (outcome_columns_.empty()) {
       outcome_columns_ = environment_->columns();
       bound_ = target_.bind(outcome_columns_);

@@ -51,6 +51,11 @@ class Rollouts {
     std::string log;          // path, or empty
     std::string resume;       // path of the log to continue, or empty
     std::vector<std::pair<std::string, std::string>> metadata;  // written to the log's header
+    // When the environment fails during a roll-out (exits, is killed, hangs
+    // past the timeout, answers garbage): start it again and repeat that
+    // roll-out, up to this many times in a row; then the failure is the error.
+    int restarts = 0;
+    std::function<void(const std::string&)> warn;  // told of each restart
   };
   Rollouts(Options options, Target target, std::vector<std::string> parameter_names);
   ~Rollouts();
