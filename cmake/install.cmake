@@ -15,10 +15,9 @@ install(FILES ${PROJECT_BINARY_DIR}/dmptkConfig.cmake ${PROJECT_BINARY_DIR}/dmpt
         DESTINATION lib/cmake/dmptk)
 # pkg-config: the prefix is substituted at install time (make install PREFIX=...).
 install(CODE "
-  set(CMAKE_INSTALL_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
   set(PROJECT_VERSION ${PROJECT_VERSION})
-  configure_file(${PROJECT_SOURCE_DIR}/cmake/dmptk.pc.in \${CMAKE_CURRENT_BINARY_DIR}/dmptk.pc @ONLY)
-  file(INSTALL \${CMAKE_CURRENT_BINARY_DIR}/dmptk.pc DESTINATION \${CMAKE_INSTALL_PREFIX}/lib/pkgconfig)")
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/dmptk.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/dmptk.pc @ONLY)
+  file(INSTALL ${PROJECT_BINARY_DIR}/pkgconfig/dmptk.pc DESTINATION \${CMAKE_INSTALL_PREFIX}/lib/pkgconfig)")
 install(DIRECTORY man/ DESTINATION share/man FILES_MATCHING PATTERN "*.[157]")
 install(DIRECTORY data/ DESTINATION share/dmptk PATTERN cache EXCLUDE)
 install(DIRECTORY share/experiments DESTINATION share/dmptk PATTERN results EXCLUDE)

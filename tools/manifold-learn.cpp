@@ -89,7 +89,10 @@ int main(int argc, char** argv) {
       switch (c) {
         case 'd': db = optarg; break;
         case 't': target_text = optarg; break;
-        case weights: weights_text = optarg; break;
+        case weights:
+          weights_text = optarg;
+          if (weights_text.empty()) throw_usage("--weights names no columns");
+          break;
         case reward_opt: reward = static_cast<Target::Reward>(cli::parse_choice("--reward", optarg, {"exp", "inverse"})); break;
         case 'e': roll.environment = optarg; break;
         case env_timeout: roll.timeout = cli::parse_positive("--env-timeout", optarg); break;
@@ -121,7 +124,7 @@ int main(int argc, char** argv) {
     if (db.empty()) throw_usage("--db DIR is required");
     if (target_text.empty()) throw_usage("--target is required");
     if (roll.environment.empty()) throw_usage("--env CMD is required");
-    if (output != "-" && (output == roll.log || output == roll.resume))
+    if (output != "-" && (cli::same_file(output, roll.log) || cli::same_file(output, roll.resume)))
       throw_usage("-o and the log name the same file");
     model.finish();
     generalize.fit = model.fit;
@@ -151,6 +154,7 @@ int main(int argc, char** argv) {
     roll.warn = [&](const std::string& what) {
       if (!quiet) std::fprintf(stderr, "manifold-learn: warning: %s\n", what.c_str());
     };
+    if (!success.empty()) roll.required.push_back(success);
     Rollouts rollouts(roll, target, index.query_names);
     learn.success = success;
     const bool show = !quiet && ::isatty(STDERR_FILENO);

@@ -104,7 +104,10 @@ int main(int argc, char** argv) {
       if (c == population) cmaes_only.emplace_back(name);
       switch (c) {
         case 't': target_text = optarg; break;
-        case weights: weights_text = optarg; break;
+        case weights:
+          weights_text = optarg;
+          if (weights_text.empty()) throw_usage("--weights names no columns");
+          break;
         case reward_opt: reward = static_cast<Target::Reward>(cli::parse_choice("--reward", optarg, {"exp", "inverse"})); break;
         case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
         case 'e': roll.environment = optarg; break;
@@ -135,7 +138,10 @@ int main(int argc, char** argv) {
         case population: learn.population = cli::parse_int("--population", optarg, 2, 1000000); break;
         case 's': learn.seed = cli::parse_seed("--seed", optarg); break;
         case precision: learn.precision = cli::parse_positive("--precision", optarg); break;
-        case tolerance: tolerance_text = optarg; break;
+        case tolerance:
+          tolerance_text = optarg;
+          if (tolerance_text.empty()) throw_usage("--tolerance names no columns");
+          break;
         case success_opt:
           if (!valid_name(optarg)) throw_usage("--success: '" + std::string(optarg) + "' is not a column name");
           learn.success = optarg;
@@ -161,7 +167,7 @@ int main(int argc, char** argv) {
     if (!learn.power.adapt_variance && std::find(power_only.begin(), power_only.end(), "sigma-clip") != power_only.end())
       throw_usage("--sigma-clip bounds the adapted sigma: it needs --adapt-variance");
     if (roll.environment.empty()) throw_usage("--env CMD is required");
-    if (output != "-" && (output == roll.log || output == roll.resume))
+    if (output != "-" && (cli::same_file(output, roll.log) || cli::same_file(output, roll.resume)))
       throw_usage("-o and the log name the same file");
     Target target = Target::parse(target_text, weights_text);
     target.reward_shape = reward;
@@ -188,6 +194,7 @@ int main(int argc, char** argv) {
     roll.warn = [&](const std::string& what) {
       if (!quiet) std::fprintf(stderr, "power-learn: warning: %s\n", what.c_str());
     };
+    if (!learn.success.empty()) roll.required.push_back(learn.success);
     Rollouts rollouts(roll, target, layout.names());
     const bool show = !quiet && ::isatty(STDERR_FILENO);
     const PolicySearchResult result = search_policy(start, layout, rollouts, learn, [&](const std::string& line) {
@@ -209,9 +216,9 @@ int main(int argc, char** argv) {
     write_table(out, dmps_to_table({learned}), format);
     out.commit();
     if (!quiet)
-      std::fprintf(stderr, "power-learn: %s: error %s after %ld roll-out%s (%ld updates, %ld parameters)\n",
+      std::fprintf(stderr, "power-learn: %s: error %s after %ld roll-out%s (%ld update%s, %ld parameters)\n",
                    result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
-                   result.rollouts == 1 ? "" : "s", result.updates, static_cast<long>(layout.size()));
+                   result.rollouts == 1 ? "" : "s", result.updates, result.updates == 1 ? "" : "s", static_cast<long>(layout.size()));
     return 0;
   });
 }

@@ -2,6 +2,7 @@
 
 #include "dmptk/table.hpp"
 
+#include <sys/stat.h>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -82,6 +83,16 @@ void bad_option(int code, char** argv, const option* longs) {
     }
   }
   throw_usage("unknown option '" + shown + "'");
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return false;
+  struct stat sa {}, sb {};
+  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  std::error_code ea, eb;
+  const auto ca = std::filesystem::weakly_canonical(std::filesystem::absolute(a, ea), ea),
+             cb = std::filesystem::weakly_canonical(std::filesystem::absolute(b, eb), eb);
+  return !ea && !eb ? ca == cb : a == b;
 }
 
 std::string output_path(const char* text, std::string_view option) {

@@ -81,11 +81,15 @@ void Environment::fail(const std::string& what) {
   std::string shown = what;  // its answer may hold control bytes, even NUL
   for (char& c : shown)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  throw_data("environment '" + command_ + "'", shown + " (roll-out " + std::to_string(n + 1) + ")");
+  (void)n;
+  throw_data("environment '" + command_ + "'", shown + " (roll-out " + std::to_string(number_) + ")");
 }
 
 std::string Environment::next_line() {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
+  // (A timeout beyond ten years is no timeout: the clock's range ends near 292 years.)
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(std::min(timeout_, 3.2e8)));
   for (;;) {
     const std::size_t newline = buffer_.find('\n');
     if (newline != std::string::npos) {
@@ -127,7 +131,8 @@ std::string Environment::ended(const std::string& otherwise) {
   return otherwise + " after " + std::to_string(count_) + " roll-outs";
 }
 
-Eigen::VectorXd Environment::roll_out(const Table& trajectory) {
+Eigen::VectorXd Environment::roll_out(const Table& trajectory, long number) {
+  number_ = number > 0 ? number : count_ + 1;
   if (pid_ < 0 && to_ < 0) fail("it has been stopped");
   Output text = Output::to_string();
   write_table(text, trajectory);
@@ -139,42 +144,50 @@ Eigen::VectorXd Environment::roll_out(const Table& trajectory) {
     if (n < 0) fail(ended("cannot send the trajectory: " + errno_text()));
     sent += static_cast<std::size_t>(n);
   }
-  // Header (comments, then the column names) before the first row; blank lines are skipped.
-  std::string line = next_line();
-  while (columns_.empty()) {
-    if (line.empty() || line[0] == '#') {
-      line = next_line();
-      continue;
+  try {
+    while (!parser_.line(next_line())) {
     }
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t comma = line.find(',', start);
-      columns_.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    for (const auto& c : columns_)
-      if (!valid_name(c)) fail("its first line is not an outcome table's header: '" + line.substr(0, 80) + "'");
-    line = next_line();
-  }
-  while (line.empty()) line = next_line();
-  Eigen::VectorXd values(static_cast<Eigen::Index>(columns_.size()));
-  std::size_t start = 0;
-  for (Eigen::Index i = 0; i < values.size(); ++i) {
-    const std::size_t comma = line.find(',', start);
-    if ((comma == std::string::npos) != (i + 1 == values.size()))
-      fail("its answer '" + line.substr(0, 80) + "' does not have the " + std::to_string(values.size()) +
-           " values of its header");
-    const std::string_view field = std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    double v;
-    if (!read_number(field.data(), field.data() + field.size(), v))
-      fail("its answer '" + line.substr(0, 80) + "' is not an outcome row (column " + columns_[static_cast<std::size_t>(i)] +
-           ")");
-    values[i] = v;
-    start = comma + 1;
+  } catch (const Error& e) {
+    if (!e.where().empty()) throw;  // from fail(): already complete
+    fail(e.message());
   }
   ++count_;
-  return values;
+  return parser_.row();
+}
+
+bool OutcomeParser::line(std::string_view line) {
+  const auto quote = [&] { return std::string(line.substr(0, 80)); };
+  if (line.empty() || (columns_.empty() && line[0] == '#')) return false;  // blank lines, and the header's comments
+  if (columns_.empty()) {
+    std::vector<std::string> names;
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      names.emplace_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (!valid_name(names[i])) throw Error("", "its first line is not an outcome table's header: '" + quote() + "'");
+      for (std::size_t j = 0; j < i; ++j)
+        if (names[j] == names[i]) throw Error("", "its header names column '" + names[i] + "' twice");
+    }
+    columns_ = std::move(names);
+    row_.resize(static_cast<Eigen::Index>(columns_.size()));
+    return false;
+  }
+  std::size_t start = 0;
+  for (Eigen::Index i = 0; i < row_.size(); ++i) {
+    const std::size_t comma = line.find(',', start);
+    if ((comma == std::string_view::npos) != (i + 1 == row_.size()))
+      throw Error("", "its answer '" + quote() + "' does not have the " + std::to_string(row_.size()) + " values of its header");
+    const std::string_view field = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    double v;
+    if (!read_number(field.data(), field.data() + field.size(), v))
+      throw Error("", "its answer '" + quote() + "' is not an outcome row (column " + columns_[static_cast<std::size_t>(i)] + ")");
+    row_[i] = v;
+    start = comma + 1;
+  }
+  return true;
 }
 
 }  // namespace dmptk

@@ -7,10 +7,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace dmptk {
@@ -71,13 +73,23 @@ std::vector<int> Target::bind(const std::vector<std::string>& outcome) const {
 }
 
 double Target::error(const Eigen::VectorXd& outcome, const std::vector<int>& bound) const {
-  double sum = 0;
+  double sum = 0, largest = 0;
   for (std::size_t i = 0; i < bound.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     const double d = outcome[bound[i]] - values[k];
     sum += weights[k] * d * d;
+    largest = std::max(largest, std::sqrt(weights[k]) * std::abs(d));
   }
-  return std::sqrt(sum);
+  if (std::isfinite(sum) && (sum >= std::numeric_limits<double>::min() || sum == 0)) return std::sqrt(sum);
+  // The squares overflow (or underflow): the same norm scaled by its largest term.
+  if (!std::isfinite(largest)) return largest;
+  sum = 0;
+  for (std::size_t i = 0; i < bound.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    const double d = std::sqrt(weights[k]) * (outcome[bound[i]] - values[k]) / largest;
+    sum += d * d;
+  }
+  return largest * std::sqrt(sum);
 }
 
 double Target::reward(double e) const {
@@ -88,7 +100,7 @@ double Target::reward(double e) const {
 Rollouts::Rollouts(Options options, Target target, std::vector<std::string> parameter_names)
     : options_(std::move(options)), target_(std::move(target)), parameter_names_(std::move(parameter_names)) {
   if (!options_.resume.empty()) {
-    if (!options_.log.empty() && options_.log != options_.resume)
+    if (!options_.log.empty() && !cli::same_file(options_.log, options_.resume))
       throw_usage("--resume FILE continues the log FILE; give no other --log");
     options_.log = options_.resume;
     std::ifstream in(options_.resume, std::ios::binary);
@@ -113,8 +125,7 @@ Rollouts::Rollouts(Options options, Target target, std::vector<std::string> para
                 header.back() == "reward";
       for (std::size_t i = 0; ok && i < p; ++i) ok = header[1 + i] == "p." + parameter_names_[i];
       if (!ok) throw_data(options_.resume + ":" + std::to_string(at + 1), "not the log of this kind of run (its columns differ)");
-      outcome_columns_.assign(header.begin() + static_cast<long>(1 + p), header.end() - 2);
-      bound_ = target_.bind(outcome_columns_);
+      bind_outcome({header.begin() + static_cast<long>(1 + p), header.end() - 2}, options_.resume);
       header_written_ = true;
       for (std::size_t r = at + 1; r < lines.size(); ++r) {
         if (lines[r].empty()) break;
@@ -141,6 +152,18 @@ Rollouts::Rollouts(Options options, Target target, std::vector<std::string> para
       throw_usage("the log " + options_.log + " exists: continue it with --resume " + options_.log +
                   ", or remove it first (a log is never overwritten)");
   }
+}
+
+void Rollouts::bind_outcome(std::vector<std::string> columns, const std::string& where) {
+  for (const std::string& name : options_.required)
+    if (std::find(columns.begin(), columns.end(), name) == columns.end())
+      throw_usage("--success: the environment's outcome has no column '" + name + "'");
+  if (!options_.log.empty())  // the log's own columns must stay distinct
+    for (const std::string& c : columns)
+      if (c == "rollout" || c == "error" || c == "reward" || c.starts_with("p."))
+        throw_data(where, "its outcome column '" + c + "' has a name the log uses for its own columns");
+  bound_ = target_.bind(columns);
+  outcome_columns_ = std::move(columns);
 }
 
 Eigen::VectorXd Rollouts::targeted(const Eigen::VectorXd& outcome) const {
@@ -188,11 +211,18 @@ Rollouts::Result Rollouts::roll_out(const Eigen::VectorXd& parameters, const std
     r.replayed = true;
     ++replay_;
   } else {
-    const Table table = trajectory();
+    Table table;
+    try {
+      table = trajectory();
+    } catch (const Error& e) {  // the movement cannot be made (it overflows, ...): name the roll-out
+      std::string where = "roll-out " + std::to_string(count_ + 1);
+      if (!e.where().empty()) where.append(" (").append(e.where()).append(")");
+      throw Error(where, e.message(), e.kind());
+    }
     for (int attempt = 0;; ++attempt) {
       try {
         if (!environment_) environment_ = std::make_unique<Environment>(options_.environment, options_.timeout);
-        r.outcome = environment_->roll_out(table);
+        r.outcome = environment_->roll_out(table, count_ + 1);
         break;
       } catch (const Error& e) {
         environment_.reset();  // stopped already; a new one for the next attempt
@@ -203,8 +233,7 @@ Rollouts::Result Rollouts::roll_out(const Eigen::VectorXd& parameters, const std
       }
     }
     if (outcome_columns_.empty()) {
-      outcome_columns_ = environment_->columns();
-      bound_ = target_.bind(outcome_columns_);
+      bind_outcome(environment_->columns(), "environment '" + options_.environment + "'");
     } else if (environment_->columns() != outcome_columns_) {
       throw_data("environment '" + options_.environment + "'", "its outcome columns differ from the log's");
     }

@@ -9,14 +9,18 @@ build=$1 flags=${2:-}
 src=$(cd "$(dirname "$0")/../.." && pwd)
 p=$(mktemp -d)
 trap 'rm -rf "$p"' EXIT
-cmake --install "$build" --prefix "$p/usr" > "$p/install.log"
+(cd "$p" && cmake --install "$build" --prefix "$p/usr" > "$p/install.log")  # (from elsewhere: it must not write into the cwd)
 fail=0
 check() { if "$@" > "$p/out" 2>&1; then echo "ok: $*"; else echo "FAIL: $*"; sed 's/^/    /' "$p/out"; fail=1; fi; }
+check test ! -e "$p/dmptk.pc"
 for tool in dmp-fit dmp-run dmp-db dmp-generalize manifold-learn power-learn throw-sim track-ball cup-sim; do
   check "$p/usr/bin/$tool" --version
   check sh -c "MANWIDTH=80 man -M '$p/usr/share/man' $tool | grep -q SYNOPSIS"
 done
 check sh -c "MANWIDTH=80 man -M '$p/usr/share/man' 5 dmptk-table | grep -q DESCRIPTION"
+check sh -c "MANWIDTH=80 man -M '$p/usr/share/man' 7 dmptk | grep -q DESCRIPTION"
+check test -f "$p/usr/share/bash-completion/completions/dmp-fit"
+check test -f "$p/usr/share/bash-completion/completions/power-learn"
 # The installed throw-sim finds the installed robot (not the source tree's).
 check sh -c "cd / && env -u DMPTK_DATA_DIR '$p/usr/bin/throw-sim' --plan 2,0 -q | '$p/usr/bin/throw-sim' | grep -q '^1,'"
 check test -f "$p/usr/share/dmptk/robots/pa10.urdf"

@@ -31,6 +31,9 @@ int run(const char* name, const std::function<int()>& body);
 
 // The value of -o: a file name, not empty.
 std::string output_path(const char* text, std::string_view option = "-o");
+// Whether two paths name the same file, whether it exists or not (./a, a and
+// $PWD/a do; so do two names of one inode).
+bool same_file(const std::string& a, const std::string& b);
 
 // Prints "name (dmptk) VERSION" on stdout.
 void print_version();

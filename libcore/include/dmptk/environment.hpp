@@ -10,9 +10,26 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace dmptk {
+
+// The environment's answer read line by line: comment and blank lines, a
+// header of column names once, then rows of as many finite numbers. Apart
+// from the pipe, so that tests and the fuzzer can drive it.
+class OutcomeParser {
+ public:
+  // One line without its newline; true when it completed a row (see row()).
+  // Throws Error (no location) when the line cannot be part of an outcome table.
+  bool line(std::string_view text);
+  const std::vector<std::string>& columns() const { return columns_; }
+  const Eigen::VectorXd& row() const { return row_; }
+
+ private:
+  std::vector<std::string> columns_;
+  Eigen::VectorXd row_;
+};
 
 class Environment {
  public:
@@ -25,9 +42,10 @@ class Environment {
   // One roll-out. Throws Error naming the environment when it exits, does not
   // answer within the timeout, or answers with something that is not an
   // outcome row (then the environment is stopped).
-  Eigen::VectorXd roll_out(const Table& trajectory);
+  // `number`: the roll-out's number in the run, for messages (default: this process's count + 1).
+  Eigen::VectorXd roll_out(const Table& trajectory, long number = 0);
   // The outcome's column names (after the first roll-out).
-  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<std::string>& columns() const { return parser_.columns(); }
   long rollouts() const { return count_; }
 
  private:
@@ -39,8 +57,8 @@ class Environment {
   double timeout_;
   int pid_ = -1, to_ = -1, from_ = -1;
   std::string buffer_;
-  std::vector<std::string> columns_;
-  long count_ = 0;
+  OutcomeParser parser_;
+  long count_ = 0, number_ = 1;
 };
 
 }  // namespace dmptk

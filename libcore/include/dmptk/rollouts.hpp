@@ -55,6 +55,7 @@ class Rollouts {
     // past the timeout, answers garbage): start it again and repeat that
     // roll-out, up to this many times in a row; then the failure is the error.
     int restarts = 0;
+    std::vector<std::string> required;  // outcome columns that must exist (e.g. --success), besides the target's
     std::function<void(const std::string&)> warn;  // told of each restart
   };
   Rollouts(Options options, Target target, std::vector<std::string> parameter_names);
@@ -75,6 +76,7 @@ class Rollouts {
 
  private:
   void write_header();
+  void bind_outcome(std::vector<std::string> columns, const std::string& where);
   Options options_;
   Target target_;
   std::vector<std::string> parameter_names_, outcome_columns_;

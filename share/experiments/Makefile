@@ -1,0 +1,102 @@
+# The simulation figures of Nemec, Vuga and Ude, "Exploiting Previous
+# Experience to Constrain Robot Sensorimotor Learning" (section V), made
+# with the dmptk tools. See README.md here for what each target does.
+#
+#   make -C share/experiments all -j2      every figure and results/summary.md
+#   make -C share/experiments fig4         one figure (its CSV tables and PNG)
+#   make -C share/experiments clean        remove the results
+#
+# Variables (paths relative to share/experiments):
+#   BIN      the directory of the dmptk tools (dmp-fit, dmp-run, dmp-db,
+#            dmp-generalize, manifold-learn, power-learn, throw-sim,
+#            track-ball, cup-sim); default ../../build/release/bin, which
+#            `make release` at the top builds. Any Release build will do:
+#            BIN=../../build/h-exp/bin
+#   RESULTS  where the tables (CSV), plots (PNG) and summary.md go;
+#            default results (not under version control)
+#   DATA     the shipped data, only read; default ../../data
+#   GNUPLOT  the gnuplot to plot with; default gnuplot. When it is missing,
+#            Debian's gnuplot-nox is installed with apt-get (as root, or
+#            through sudo), as the top-level Makefile's deps target does.
+#
+# Every experiment runs in its own scratch directory on its own copies of
+# the databases, so any -j is safe; every random number is seeded, so a run
+# gives the same numbers every time. `all -j2` takes 2-3 minutes on a
+# 2-core machine (README.md has the time of each target).
+
+BIN     ?= ../../build/release/bin
+RESULTS ?= results
+DATA    ?= ../../data
+GNUPLOT ?= gnuplot
+
+bin  := $(abspath $(BIN))
+R    := $(abspath $(RESULTS))
+data := $(abspath $(DATA))
+here := $(CURDIR)
+
+FIGS := fig2 fig3 fig4 fig5 fig6 fig8 fig10 growth
+PNGS := $(FIGS:%=$(R)/%.png)
+MDS  := $(R)/fig2.md $(R)/fig3.md $(R)/fig4.md $(R)/fig5.md $(R)/fig8.md $(R)/fig10.md $(R)/growth.md
+tools = $(addprefix $(bin)/,$(1))
+run   = mkdir -p $(R) && sh $(here)/$(1) $(bin) $(R) $(data)
+plot  = $(GNUPLOT) -e "results='$(R)'; out='$@'; here='$(here)'" $(here)/$(1)
+
+.PHONY: all $(FIGS) summary clean plot-deps
+.DELETE_ON_ERROR:
+
+all: summary
+summary: $(R)/summary.md
+$(FIGS): %: $(R)/%.png
+
+$(R)/summary.md: summary.sh $(MDS) $(PNGS)
+	sh $(here)/summary.sh $(R) > $@.tmp && mv $@.tmp $@
+
+# The experiments: each script writes its tables into $(R), atomically.
+$(R)/fig2.csv $(R)/fig2-runs.csv $(R)/fig2.md &: fig2.sh lib.sh $(call tools,manifold-learn throw-sim) $(data)/throw-db/index.csv
+	$(call run,fig2.sh)
+$(R)/fig3.csv $(R)/fig3.md &: fig3.sh lib.sh $(call tools,dmp-generalize dmp-run throw-sim) $(data)/throw-db/index.csv
+	$(call run,fig3.sh)
+$(R)/fig4.csv $(R)/fig4-runs.csv $(R)/fig4.md &: fig4.sh lib.sh $(call tools,manifold-learn power-learn dmp-run throw-sim) $(data)/throw-db/index.csv
+	$(call run,fig4.sh)
+$(R)/fig5.csv $(R)/fig6.csv $(R)/fig5.md &: cup.sh lib.sh $(call tools,manifold-learn dmp-run cup-sim) $(data)/cup-db/index.csv
+	$(call run,cup.sh)
+$(R)/fig8.csv $(R)/fig8-runs.csv $(R)/fig8.md &: fig8.sh lib.sh $(call tools,manifold-learn dmp-generalize dmp-run throw-sim track-ball) $(data)/throw-db/index.csv
+	$(call run,fig8.sh)
+$(R)/fig10.csv $(R)/fig10-mean.csv $(R)/fig10.md &: fig10.sh lib.sh $(call tools,manifold-learn cup-sim) $(data)/cup-db/index.csv
+	$(call run,fig10.sh)
+$(R)/growth.csv $(R)/growth-test.csv $(R)/growth.md &: growth.sh lib.sh $(call tools,dmp-db dmp-generalize dmp-run manifold-learn throw-sim) $(data)/throw-db/index.csv
+	$(call run,growth.sh)
+
+# The plots.
+$(R)/fig2.png: fig2.gp term.gp $(R)/fig2.csv | plot-deps
+	$(call plot,fig2.gp)
+$(R)/fig3.png: fig3.gp term.gp $(R)/fig3.csv | plot-deps
+	$(call plot,fig3.gp)
+$(R)/fig4.png: fig4.gp term.gp $(R)/fig4.csv | plot-deps
+	$(call plot,fig4.gp)
+$(R)/fig5.png: fig5.gp term.gp $(R)/fig5.csv | plot-deps
+	$(call plot,fig5.gp)
+$(R)/fig6.png: fig6.gp term.gp $(R)/fig6.csv | plot-deps
+	$(call plot,fig6.gp)
+$(R)/fig8.png: fig8.gp term.gp $(R)/fig8.csv | plot-deps
+	$(call plot,fig8.gp)
+$(R)/fig10.png: fig10.gp term.gp $(R)/fig10.csv $(R)/fig10-mean.csv | plot-deps
+	$(call plot,fig10.gp)
+$(R)/growth.png: growth.gp term.gp $(R)/growth.csv $(R)/growth-test.csv | plot-deps
+	$(call plot,growth.gp)
+
+# gnuplot, installed once per make run when it is missing.
+plot-deps:
+	@command -v $(GNUPLOT) >/dev/null 2>&1 || { \
+	  echo "experiments: $(GNUPLOT) not found; installing Debian's gnuplot-nox"; \
+	  sudo=""; [ "$$(id -u)" -eq 0 ] || sudo=sudo; \
+	  $$sudo apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq --no-install-recommends gnuplot-nox; }
+	@command -v $(GNUPLOT) >/dev/null 2>&1 || { echo "experiments: still no $(GNUPLOT)" >&2; exit 1; }
+
+# A tool that is not there: say how to get it.
+$(bin)/%:
+	@echo "experiments: $@ is missing: build the tools (make -C ../.. release) or give BIN=DIR" >&2; exit 1
+
+clean:
+	rm -rf $(R)

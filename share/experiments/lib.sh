@@ -1,0 +1,84 @@
+# Sourced by the experiment scripts of share/experiments (POSIX sh).
+# Usage in a script:  . "$(dirname "$0")/lib.sh"; setup "$@"
+# Arguments: BIN RESULTS DATA (absolute paths; the Makefile passes them).
+# After setup: PATH has BIN first, DMPTK_DATA_DIR=DATA (throw-sim's robot),
+# $work is a fresh scratch directory (removed on exit) and the current
+# directory, and $results is where the tables go. Nothing is ever written
+# into DATA: every database is a copy without its cache.
+
+setup() {
+  bin=$1 results=$2 data=$3
+  [ -d "$bin" ] || { echo "$0: BIN=$bin is not a directory" >&2; exit 2; }
+  PATH=$bin:$PATH DMPTK_DATA_DIR=$data
+  export PATH DMPTK_DATA_DIR
+  mkdir -p "$results"
+  work=$(mktemp -d "${TMPDIR:-/tmp}/dmptk-exp.XXXXXX")
+  trap 'rm -rf "$work"' EXIT
+  trap 'exit 130' INT TERM
+  cd "$work" || exit 1
+}
+
+# copy_db NAME DIR: a private copy of data/NAME (without the cache) as DIR.
+copy_db() {
+  cp -R "$data/$1" "$2"
+  rm -rf "$2/cache" "$2/.lock"
+}
+
+# quad_targets SEED N [X0 W Y0 H]: N targets "i x y", uniform in the box
+# [X0, X0+W] x [Y0, Y0+H] (default the bounding box 1.5+2, 0+0.5) and kept
+# if strictly inside the quadrilateral of the paper's four demonstration
+# targets (2,0) -> (3.5,0) -> (3.3,0.5) -> (1.5,0.5): the generator of
+# bench/sample-efficiency.sh and tests/pipeline/first-throws.sh (seed 2010)
+# and bench/inclination.sh (seed 2012, box 1.6 1.8 0.05 0.4).
+quad_targets() {
+  awk -v seed="$1" -v n="$2" -v x0="${3:-1.5}" -v w="${4:-2}" -v y0="${5:-0}" -v h="${6:-0.5}" '
+    function inside(x, y,   i, j, cx) {
+      for (i = 0; i < 4; i++) { j = (i + 1) % 4
+        cx = (px[j] - px[i]) * (y - py[i]) - (py[j] - py[i]) * (x - px[i]); if (cx <= 0) return 0 }
+      return 1 }
+    BEGIN { srand(seed); split("2 3.5 3.3 1.5", a, " "); split("0 0 0.5 0.5", b, " ")
+      for (i = 0; i < 4; i++) { px[i] = a[i + 1]; py[i] = b[i + 1] }
+      k = 0; while (k < n) { x = x0 + w * rand(); y = y0 + h * rand()
+        if (inside(x, y)) { k++; printf "%d %.4f %.4f\n", k, x, y } } }'
+}
+
+# meta KEY FILE: the value of the metadata line "# KEY=..." of a table.
+meta() {
+  sed -n "s/^# $1=//p" "$2" | head -n 1
+}
+
+# rows FILE: the data rows of a text table (no metadata, header or blanks).
+rows() {
+  grep -v '^#' "$1" | grep . | tail -n +2
+}
+
+# landing: read a throw-outcome table, print "landed x y angle" of its last row.
+landing() {
+  grep -v '^#' | grep . | tail -n 1 | awk -F, '{ print $1, $2, $3, $4 }'
+}
+
+# The awk function library for the aggregations (mean, sample sd, median
+# of a sorted copy). Use as: awk "$AWKLIB"' ...program...'
+# shellcheck disable=SC2034 # used by the scripts that source this file
+AWKLIB='
+function mean(v, n,   i, s) { s = 0; for (i = 1; i <= n; i++) s += v[i]; return n ? s / n : 0 }
+function sd(v, n,   i, m, s) { if (n < 2) return 0; m = mean(v, n); s = 0
+  for (i = 1; i <= n; i++) s += (v[i] - m) ^ 2; return sqrt(s / (n - 1)) }
+function median(v, n,   i, j, t, w) { for (i = 1; i <= n; i++) w[i] = v[i]
+  for (i = 2; i <= n; i++) { t = w[i]; for (j = i - 1; j >= 1 && w[j] > t; j--) w[j + 1] = w[j]; w[j + 1] = t }
+  return n ? (n % 2 ? w[(n + 1) / 2] : (w[n / 2] + w[n / 2 + 1]) / 2) : 0 }
+function quantile(v, n, p,   i, j, t, w, k) { for (i = 1; i <= n; i++) w[i] = v[i]
+  for (i = 2; i <= n; i++) { t = w[i]; for (j = i - 1; j >= 1 && w[j] > t; j--) w[j + 1] = w[j]; w[j + 1] = t }
+  k = int(p * n + 0.999999); if (k < 1) k = 1; if (k > n) k = n; return w[k] }
+function max(v, n,   i, m) { m = v[1]; for (i = 2; i <= n; i++) if (v[i] > m) m = v[i]; return m }
+'
+
+# publish FILE...: copy finished tables from $work into $results, each under
+# a temporary name first and then renamed, so a killed run leaves no half
+# table that make would take for a finished one.
+publish() {
+  for f in "$@"; do
+    cp "$f" "$results/.$(basename "$f").tmp.$$"
+    mv "$results/.$(basename "$f").tmp.$$" "$results/$(basename "$f")"
+  done
+}
