@@ -59,7 +59,10 @@ done
 # sets $rc and leaves $scratch/stdout, $scratch/stderr, $scratch/before, $scratch/after
 run_once() {
   rm -rf "$work"
-  cp -R "$casedir" "$work"
+  mkdir -p "$work"
+  # Files that all the cases of a tool share (<tool>/shared/), then the case's own.
+  if [ -d "$(dirname "$casedir")/shared" ]; then cp -R "$(dirname "$casedir")/shared/." "$work/"; fi
+  cp -R "$casedir/." "$work/"
   rm -f "$work/cmd" "$work/expect" "$work/note"
   cp "$scratch/sentinel" "$work/out"
   (cd "$work" && ls -A) >"$scratch/before"
