@@ -19,16 +19,7 @@ generalized movement (dmp-generalize) makes the environment CMD's outcome
 meet the target, and write the best movement as a dmp row.
 
   -d, --db DIR             the example database (see dmp-db(1))
-  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25
-      --weights C=W[,...]  weights of the target's columns in the error (default 1)
-      --reward SHAPE       exp (default, r = exp(-error) as in the paper) or
-                           inverse (r = 1/(1+error))
-  -e, --env CMD            the environment, run once as /bin/sh -c CMD
-      --env-timeout S      seconds to wait for each outcome (default 60)
-      --env-restart N      when the environment fails during a roll-out, start
-                           it again and repeat the roll-out, up to N times in a
-                           row (default 0)
-  -m, --method M           secant (default), const (eq. 14) or fd (eqs. 10-12)
+%ROLLOUT%  -m, --method M           secant (default), const (eq. 14) or fd (eqs. 10-12)
       --precision E        stop when the error is at most E (default 0.01)
       --success C          stop instead when outcome column C is nonzero (e.g. caught)
       --max-rollouts N     stop after N roll-outs (default 100)
@@ -38,10 +29,6 @@ meet the target, and write the best movement as a dmp row.
       --start V[,V...]     the first query (default: the target, when the target
                            names the query's own quantities; else the centre of
                            the example queries)
-      --log FILE           append every roll-out to FILE as it completes (never
-                           overwrites an existing FILE)
-      --resume FILE        continue the run logged in FILE: its roll-outs are
-                           not repeated, new ones are appended to it
       --dt DT              sample interval of the roll-outs (default: the examples')
 %GENERALIZATION%%MODEL%  -o, --output FILE        write the learned dmp row to FILE (atomically)
       --binary             write a binary table
@@ -62,41 +49,25 @@ int main(int argc, char** argv) {
     cli::GeneralizationOptions generalization;
     GeneralizeOptions& generalize = generalization.generalize;
     ManifoldOptions learn;
-    Rollouts::Options roll;
-    std::string db, target_text, weights_text, success, output = "-";
+    std::string db, success, output = "-";
     std::vector<double> start;
-    Target::Reward reward = Target::Reward::exp;
     bool quiet = false;
     TableFormat format = TableFormat::text;
-    enum { weights = 256, reward_opt, env_timeout, env_restart, precision, success_opt, max_rollouts, rate, perturbation, start_opt,
-           log, resume, dt, binary };
-    const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options({
-        {"db", required_argument, nullptr, 'd'},               {"target", required_argument, nullptr, 't'},
-        {"weights", required_argument, nullptr, weights},      {"reward", required_argument, nullptr, reward_opt},
-        {"env", required_argument, nullptr, 'e'},              {"env-timeout", required_argument, nullptr, env_timeout},
-        {"env-restart", required_argument, nullptr, env_restart},
-        {"method", required_argument, nullptr, 'm'},           {"precision", required_argument, nullptr, precision},
-        {"success", required_argument, nullptr, success_opt},  {"max-rollouts", required_argument, nullptr, max_rollouts},
-        {"rate", required_argument, nullptr, rate},            {"perturbation", required_argument, nullptr, perturbation},
-        {"start", required_argument, nullptr, start_opt},      {"log", required_argument, nullptr, log},
-        {"resume", required_argument, nullptr, resume},        {"dt", required_argument, nullptr, dt},
-        {"output", required_argument, nullptr, 'o'},
+    enum { precision = 256, success_opt, max_rollouts, rate, perturbation, start_opt, dt, binary };
+    cli::RolloutOptions rollout;
+    const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options(cli::with_rollout_options({
+        {"db", required_argument, nullptr, 'd'},               {"method", required_argument, nullptr, 'm'},
+        {"precision", required_argument, nullptr, precision},  {"success", required_argument, nullptr, success_opt},
+        {"max-rollouts", required_argument, nullptr, max_rollouts}, {"rate", required_argument, nullptr, rate},
+        {"perturbation", required_argument, nullptr, perturbation}, {"start", required_argument, nullptr, start_opt},
+        {"dt", required_argument, nullptr, dt},                {"output", required_argument, nullptr, 'o'},
         {"binary", no_argument, nullptr, binary},              {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},                   {"version", no_argument, nullptr, 'V'}}));
+        {"help", no_argument, nullptr, 'h'},                   {"version", no_argument, nullptr, 'V'}})));
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":d:t:e:m:n:o:qhV", longs.data(), nullptr)) != -1;) {
-      if (model.handle(c, optarg) || generalization.handle(c, optarg)) continue;
+      if (model.handle(c, optarg) || generalization.handle(c, optarg) || rollout.handle(c, optarg)) continue;
       switch (c) {
         case 'd': db = optarg; break;
-        case 't': target_text = optarg; break;
-        case weights:
-          weights_text = optarg;
-          if (weights_text.empty()) throw_usage("--weights names no columns");
-          break;
-        case reward_opt: reward = static_cast<Target::Reward>(cli::parse_choice("--reward", optarg, {"exp", "inverse"})); break;
-        case 'e': roll.environment = optarg; break;
-        case env_timeout: roll.timeout = cli::parse_positive("--env-timeout", optarg); break;
-        case env_restart: roll.restarts = cli::parse_int("--env-restart", optarg, 0, 1000000); break;
         case 'm':
           learn.method = static_cast<ManifoldMethod>(cli::parse_choice("--method", optarg, {"fd", "const", "secant"}));
           break;
@@ -109,8 +80,6 @@ int main(int argc, char** argv) {
         case rate: learn.rate = cli::parse_positive("--rate", optarg); break;
         case perturbation: learn.perturbation = cli::parse_positive("--perturbation", optarg); break;
         case start_opt: start = cli::parse_numbers("--start", optarg, 1, 1000); break;
-        case log: roll.log = cli::output_path(optarg, "--log"); break;
-        case resume: roll.resume = cli::output_path(optarg, "--resume"); break;
         case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
@@ -122,14 +91,12 @@ int main(int argc, char** argv) {
     }
     if (optind < argc) throw_usage("manifold-learn takes no FILE");
     if (db.empty()) throw_usage("--db DIR is required");
-    if (target_text.empty()) throw_usage("--target is required");
-    if (roll.environment.empty()) throw_usage("--env CMD is required");
+    Target target = rollout.target();
+    Rollouts::Options& roll = rollout.roll;
     if (output != "-" && (cli::same_file(output, roll.log) || cli::same_file(output, roll.resume)))
       throw_usage("-o and the log name the same file");
     model.finish();
     generalize.fit = model.fit;
-    Target target = Target::parse(target_text, weights_text);
-    target.reward_shape = reward;
 
     DatabaseLock lock(db, false);
     DatabaseModel model_of_db(db, generalize);
@@ -150,7 +117,7 @@ int main(int argc, char** argv) {
     if (!quiet)
       for (const auto& w : warnings) std::fprintf(stderr, "manifold-learn: warning: %s\n", w.c_str());
     const char* method = learn.method == ManifoldMethod::fd ? "fd" : learn.method == ManifoldMethod::const_rate ? "const" : "secant";
-    roll.metadata = {{"tool", "manifold-learn"}, {"db", db}, {"target", target_text}, {"method", method}};
+    roll.metadata = {{"tool", "manifold-learn"}, {"db", db}, {"target", rollout.target_text}, {"method", method}};
     roll.warn = [&](const std::string& what) {
       if (!quiet) std::fprintf(stderr, "manifold-learn: warning: %s\n", what.c_str());
     };

@@ -17,16 +17,8 @@ Learn the parameters theta of the movement in FILE (a dmp table of one row;
 default standard input) by reinforcement learning, until the environment
 CMD's outcome meets the target; write the best movement as a dmp row.
 
-  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25,angle=-1.2
-      --weights C=W[,...]  weights of the target's columns in the error (default 1)
-      --reward SHAPE       exp (default, r = exp(-error/S) as in the paper) or
-                           inverse (r = 1/(1+error/S))
-      --reward-scale S     S above (default 1)
-  -e, --env CMD            the environment, run once as /bin/sh -c CMD
-      --env-timeout S      seconds to wait for each outcome (default 60)
-      --env-restart N      when the environment fails during a roll-out, start
-                           it again and repeat the roll-out, up to N times in a
-                           row (default 0)
+%ROLLOUT%      --reward-scale S     the reward of error e is exp(-e/S) (inverse: 1/(1+e/S)),
+                           always positive (default 1)
   -m, --method M           power (default, eq. 13) or cmaes
   -l, --learn G[,G...]     the parameter groups learned: w (shape weights), g
                            (goals), tau, or a parameter of the movement such as
@@ -47,10 +39,6 @@ CMD's outcome meets the target; write the best movement as a dmp row.
                            x+y=0.01,angle=0.0175
       --success C          stop instead when outcome column C is nonzero (e.g. caught)
       --max-rollouts N     stop after N roll-outs (default 200)
-      --log FILE           append every roll-out to FILE as it completes (never
-                           overwrites an existing FILE)
-      --resume FILE        continue the run logged in FILE: its roll-outs are
-                           not repeated, new ones are appended to it
       --dt DT              sample interval of the roll-outs (default: the
                            movement's sample_dt)
   -o, --output FILE        write the learned dmp row to FILE (atomically)
@@ -68,20 +56,16 @@ int main(int argc, char** argv) {
   return dmptk::cli::run("power-learn", [&] {
     using namespace dmptk;
     PolicySearchOptions learn;
-    Rollouts::Options roll;
-    std::string target_text, weights_text, tolerance_text, output = "-";
+    cli::RolloutOptions rollout;
+    std::string tolerance_text, output = "-";
     std::vector<std::string> groups = {"w", "g", "tau"};
-    Target::Reward reward = Target::Reward::exp;
     double reward_scale = 1;
     bool quiet = false;
     TableFormat format = TableFormat::text;
-    enum { weights = 256, reward_opt, reward_scale_opt, env_timeout, env_restart, sigma, decay, adapt, clip, best, per_update,
-           population, precision, tolerance, success_opt, max_rollouts, log, resume, dt, binary };
-    const option longs[] = {
-        {"target", required_argument, nullptr, 't'},        {"weights", required_argument, nullptr, weights},
-        {"reward", required_argument, nullptr, reward_opt}, {"reward-scale", required_argument, nullptr, reward_scale_opt},
-        {"env", required_argument, nullptr, 'e'},           {"env-timeout", required_argument, nullptr, env_timeout},
-        {"env-restart", required_argument, nullptr, env_restart},
+    enum { reward_scale_opt = 256, sigma, decay, adapt, clip, best, per_update,
+           population, precision, tolerance, success_opt, max_rollouts, dt, binary };
+    std::vector<option> longs = cli::with_rollout_options({
+        {"reward-scale", required_argument, nullptr, reward_scale_opt},
         {"method", required_argument, nullptr, 'm'},        {"learn", required_argument, nullptr, 'l'},
         {"sigma", required_argument, nullptr, sigma},       {"decay", required_argument, nullptr, decay},
         {"adapt-variance", no_argument, nullptr, adapt},    {"sigma-clip", required_argument, nullptr, clip},
@@ -89,30 +73,22 @@ int main(int argc, char** argv) {
         {"population", required_argument, nullptr, population}, {"seed", required_argument, nullptr, 's'},
         {"precision", required_argument, nullptr, precision}, {"success", required_argument, nullptr, success_opt},
         {"tolerance", required_argument, nullptr, tolerance},
-        {"max-rollouts", required_argument, nullptr, max_rollouts}, {"log", required_argument, nullptr, log},
-        {"resume", required_argument, nullptr, resume},     {"dt", required_argument, nullptr, dt},
+        {"max-rollouts", required_argument, nullptr, max_rollouts}, {"dt", required_argument, nullptr, dt},
         {"output", required_argument, nullptr, 'o'},        {"binary", no_argument, nullptr, binary},
         {"quiet", no_argument, nullptr, 'q'},               {"help", no_argument, nullptr, 'h'},
-        {"version", no_argument, nullptr, 'V'},             {nullptr, 0, nullptr, 0}};
+        {"version", no_argument, nullptr, 'V'}});
+    longs.push_back({nullptr, 0, nullptr, 0});
     std::vector<std::string> power_only, cmaes_only;  // given options of one method
     opterr = 0;
-    for (int c; (c = getopt_long(argc, argv, ":t:e:m:l:s:o:qhV", longs, nullptr)) != -1;) {
+    for (int c; (c = getopt_long(argc, argv, ":t:e:m:l:s:o:qhV", longs.data(), nullptr)) != -1;) {
       const char* name = nullptr;
       for (const option& o : longs)
         if (o.name && o.val == c) name = o.name;
       if (c == decay || c == adapt || c == clip || c == best || c == per_update) power_only.emplace_back(name);
       if (c == population) cmaes_only.emplace_back(name);
+      if (rollout.handle(c, optarg)) continue;
       switch (c) {
-        case 't': target_text = optarg; break;
-        case weights:
-          weights_text = optarg;
-          if (weights_text.empty()) throw_usage("--weights names no columns");
-          break;
-        case reward_opt: reward = static_cast<Target::Reward>(cli::parse_choice("--reward", optarg, {"exp", "inverse"})); break;
         case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
-        case 'e': roll.environment = optarg; break;
-        case env_timeout: roll.timeout = cli::parse_positive("--env-timeout", optarg); break;
-        case env_restart: roll.restarts = cli::parse_int("--env-restart", optarg, 0, 1000000); break;
         case 'm': learn.method = static_cast<PolicyMethod>(cli::parse_choice("--method", optarg, {"power", "cmaes"})); break;
         case 'l': groups = cli::parse_names("--learn", optarg); break;
         case sigma:
@@ -147,18 +123,17 @@ int main(int argc, char** argv) {
           learn.success = optarg;
           break;
         case max_rollouts: learn.max_rollouts = cli::parse_int("--max-rollouts", optarg, 1, 1000000000); break;
-        case log: roll.log = cli::output_path(optarg, "--log"); break;
-        case resume: roll.resume = cli::output_path(optarg, "--resume"); break;
         case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
-        case 'h': std::fputs(help_text, stdout); return 0;
+        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::none).c_str(), stdout); return 0;
         case 'V': cli::print_version(); return 0;
-        default: cli::bad_option(c, argv, longs);
+        default: cli::bad_option(c, argv, longs.data());
       }
     }
-    if (target_text.empty()) throw_usage("--target is required");
+    Target target = rollout.target();
+    Rollouts::Options& roll = rollout.roll;
     if (learn.method == PolicyMethod::power && !cmaes_only.empty())
       throw_usage("--" + cmaes_only[0] + " is an option of --method cmaes");
     if (learn.method == PolicyMethod::cmaes && !power_only.empty())
@@ -166,11 +141,8 @@ int main(int argc, char** argv) {
     if (learn.power.adapt_variance && learn.power.decay != 1) throw_usage("--decay and --adapt-variance are two schedules of sigma; give one");
     if (!learn.power.adapt_variance && std::find(power_only.begin(), power_only.end(), "sigma-clip") != power_only.end())
       throw_usage("--sigma-clip bounds the adapted sigma: it needs --adapt-variance");
-    if (roll.environment.empty()) throw_usage("--env CMD is required");
     if (output != "-" && (cli::same_file(output, roll.log) || cli::same_file(output, roll.resume)))
       throw_usage("-o and the log name the same file");
-    Target target = Target::parse(target_text, weights_text);
-    target.reward_shape = reward;
     target.reward_scale = reward_scale;
     if (!tolerance_text.empty()) {
       if (!learn.success.empty()) throw_usage("--tolerance and --success are two different goals; give one");
@@ -189,7 +161,7 @@ int main(int argc, char** argv) {
     const char* method = learn.method == PolicyMethod::power ? "power" : "cmaes";
     std::string learned_groups;
     for (const auto& g : groups) learned_groups.append(learned_groups.empty() ? "" : ",").append(g);
-    roll.metadata = {{"tool", "power-learn"}, {"target", target_text}, {"method", method},
+    roll.metadata = {{"tool", "power-learn"}, {"target", rollout.target_text}, {"method", method},
                      {"learn", learned_groups}, {"seed", std::to_string(learn.seed)}};
     roll.warn = [&](const std::string& what) {
       if (!quiet) std::fprintf(stderr, "power-learn: warning: %s\n", what.c_str());

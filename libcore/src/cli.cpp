@@ -316,8 +316,64 @@ bool GeneralizationOptions::handle(int code, const char* value) {
   }
 }
 
+namespace {
+enum RolloutCode { weights_code = 1200, reward_code, env_timeout_code, env_restart_code, log_code, resume_code };
+}  // namespace
+
+const char* const rollout_options_help = R"(  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25
+      --weights C=W[,...]  weights of the target's columns in the error (default 1)
+      --reward SHAPE       exp (default, r = exp(-error) as in the paper) or
+                           inverse (r = 1/(1+error))
+  -e, --env CMD            the environment, run once as /bin/sh -c CMD
+      --env-timeout S      seconds to wait for each outcome (default 60)
+      --env-restart N      when the environment fails during a roll-out, start
+                           it again and repeat the roll-out, up to N times in a
+                           row (default 0)
+      --log FILE           append every roll-out to FILE as it completes (never
+                           overwrites an existing FILE)
+      --resume FILE        continue the run logged in FILE: its roll-outs are
+                           not repeated, new ones are appended to it
+)";
+
+std::vector<option> with_rollout_options(std::vector<option> o) {
+  for (const option& m : std::initializer_list<option>{
+           {"target", required_argument, nullptr, 't'},          {"weights", required_argument, nullptr, weights_code},
+           {"reward", required_argument, nullptr, reward_code},  {"env", required_argument, nullptr, 'e'},
+           {"env-timeout", required_argument, nullptr, env_timeout_code},
+           {"env-restart", required_argument, nullptr, env_restart_code},
+           {"log", required_argument, nullptr, log_code},        {"resume", required_argument, nullptr, resume_code}})
+    o.push_back(m);
+  return o;
+}
+
+bool RolloutOptions::handle(int code, const char* value) {
+  switch (code) {
+    case 't': target_text = value; return true;
+    case weights_code:
+      weights_text = value;
+      if (weights_text.empty()) throw_usage("--weights names no columns");
+      return true;
+    case reward_code: reward = static_cast<Target::Reward>(parse_choice("--reward", value, {"exp", "inverse"})); return true;
+    case 'e': roll.environment = value; return true;
+    case env_timeout_code: roll.timeout = parse_positive("--env-timeout", value); return true;
+    case env_restart_code: roll.restarts = parse_int("--env-restart", value, 0, 1000000); return true;
+    case log_code: roll.log = output_path(value, "--log"); return true;
+    case resume_code: roll.resume = output_path(value, "--resume"); return true;
+    default: return false;
+  }
+}
+
+Target RolloutOptions::target() const {
+  if (target_text.empty()) throw_usage("--target is required");
+  if (roll.environment.empty()) throw_usage("--env CMD is required");
+  Target t = Target::parse(target_text, weights_text);
+  t.reward_shape = reward;
+  return t;
+}
+
 std::string expand_help(const char* text, ForcingScale default_scale) {
   std::string out = text;
+  if (auto at = out.find("%ROLLOUT%"); at != std::string::npos) out.replace(at, 9, rollout_options_help);
   if (auto at = out.find("%GENERALIZATION%"); at != std::string::npos) out.replace(at, 16, generalization_options_help);
   if (auto at = out.find("%MODEL%"); at != std::string::npos) out.replace(at, 7, model_options_help(default_scale));
   return out;

@@ -54,7 +54,12 @@ DatabaseIndex parse_index(const Table& table, const std::string& where) {
     throw_data(where, "the index's columns must be " + join(expected) + " (the query metadata says " +
                           std::string(*query) + "), not " + join(table.columns));
   const Eigen::Index m = table.rows();
-  index.queries = table.data.rightCols(table.cols() - 1);
+  // An index without rows has a data matrix without storage (null pointer):
+  // rightCols() on it offsets the null pointer (UB, found by fuzz_db_index).
+  if (m == 0)
+    index.queries.resize(0, table.cols() - 1);
+  else
+    index.queries = table.data.rightCols(table.cols() - 1);
   std::set<long> seen;
   for (Eigen::Index r = 0; r < m; ++r) {
     const double id = table.data(r, 0);

@@ -4,6 +4,8 @@
 #include "dmptk/cmaes.hpp"
 #include "dmptk/error.hpp"
 
+#include "test_functions.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,14 +13,8 @@
 namespace dmptk {
 namespace {
 
-double sphere(const Eigen::VectorXd& x) { return x.squaredNorm(); }
-
-double rosenbrock(const Eigen::VectorXd& x) {
-  double f = 0;
-  for (Eigen::Index i = 0; i + 1 < x.size(); ++i)
-    f += 100 * std::pow(x[i + 1] - x[i] * x[i], 2) + std::pow(1 - x[i], 2);
-  return f;
-}
+using test::rosenbrock;
+using test::sphere;
 
 // Evaluations until f < target (or the budget), and the best f.
 template <class F>

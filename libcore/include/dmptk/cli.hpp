@@ -6,6 +6,7 @@
 #include "dmptk/error.hpp"
 #include "dmptk/fit.hpp"
 #include "dmptk/generalize.hpp"
+#include "dmptk/rollouts.hpp"
 
 #include <getopt.h>
 
@@ -86,7 +87,22 @@ struct GeneralizationOptions {
 std::vector<option> with_generalization_options(std::vector<option> tool_options);
 extern const char* const generalization_options_help;
 
-// A tool's --help text with its %MODEL% and %GENERALIZATION% placeholders
+// The options of the roll-outs, shared by the learners (manifold-learn,
+// power-learn): --target/-t, --weights, --reward, --env/-e, --env-timeout,
+// --env-restart, --log, --resume.
+struct RolloutOptions {
+  std::string target_text, weights_text;
+  Target::Reward reward = Target::Reward::exp;
+  Rollouts::Options roll;
+  bool handle(int code, const char* value);
+  // After parsing: a usage error unless --target and --env were given; the target.
+  Target target() const;
+};
+// Appends those long options (no terminator: add the model options after, or {}).
+std::vector<option> with_rollout_options(std::vector<option> tool_options);
+extern const char* const rollout_options_help;
+
+// A tool's --help text with its %ROLLOUT%, %MODEL% and %GENERALIZATION% placeholders
 // replaced by the shared options' lines.
 std::string expand_help(const char* text, ForcingScale default_scale);
 
