@@ -37,7 +37,7 @@ check "$p/pc-outside"
 # The .deb (CPack): Debian package dependencies, installable (apt-get's
 # simulation resolves them), and its tools run from its files.
 if command -v cpack > /dev/null && command -v dpkg-deb > /dev/null; then
-  check sh -c "cd '$build' && cpack -G DEB -B '$p/deb' > '$p/cpack.log' 2>&1"
+  check sh -c "cd '$build' && cpack -G DEB -D CPACK_DEBIAN_COMPRESSION_TYPE=none -B '$p/deb' > '$p/cpack.log' 2>&1"
   deb=$(ls "$p"/deb/dmptk_*.deb 2>/dev/null | head -1)
   check test -n "$deb"
   if [ -n "$deb" ]; then
