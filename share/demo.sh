@@ -17,6 +17,7 @@ root=$(pwd)
 out=${2:-$root/build/demo}
 rm -rf "$out"
 mkdir -p "$out"
+out=$(cd "$out" && pwd)
 cd "$out"
 x=2.7 y=0.15 angle=-1.08
 run() { printf '$ %s\n' "$*"; sh -c "$*"; }
