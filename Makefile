@@ -9,7 +9,7 @@ PREFIX    ?= /usr/local
 DEPS      := cmake make g++ pkg-config libeigen3-dev libceres-dev liburdfdom-dev \
              googletest libgtest-dev libgmock-dev libbenchmark-dev mandoc man-db gnuplot-nox
 
-.PHONY: all deps release asan demo test bench install deb clean
+.PHONY: all deps release asan demo test bench install deb clean fuzz
 
 all: release
 
@@ -51,6 +51,17 @@ install: release
 # A Debian package of the Release build (build/release/dmptk_*.deb).
 deb: release
 	cd $(RELEASE) && cpack -G DEB
+
+# libFuzzer on the readers of untrusted input (fuzz/README.md): clang, ASan + UBSan,
+# FUZZ_TIME seconds per target on its seed corpus, one target after another.
+FUZZ      ?= build/fuzz
+FUZZ_TIME ?= 60
+FUZZ_TARGETS := fuzz_table_text fuzz_table_binary fuzz_db_index fuzz_urdf fuzz_outcome
+fuzz:
+	cmake -S . -B $(FUZZ) -DCMAKE_CXX_COMPILER=clang++ -DDMPTK_FUZZ=ON -DDMPTK_TESTS=OFF -DDMPTK_BENCH=OFF >/dev/null
+	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_targets
+	mkdir -p $(FUZZ)/work
+	cd $(FUZZ)/work && sh $(CURDIR)/fuzz/run.sh $(CURDIR)/$(FUZZ)/fuzz $(CURDIR)/$(FUZZ)/work $(FUZZ_TIME) $(FUZZ_TARGETS)
 
 bench: release
 	@sh bench/run.sh $(RELEASE)

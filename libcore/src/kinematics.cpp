@@ -50,9 +50,29 @@ Eigen::Isometry3d motion(const ChainJoint& j, double q) {
   return m;
 }
 
+// Offset of the first byte that does not belong to a UTF-8 character (a NUL
+// byte, a stray continuation byte, a lead byte without its continuation bytes),
+// or npos. TinyXML 2.6.2 (under urdfdom) jumps over a lead byte's whole
+// sequence without looking at it: a sequence cut by the end of the document
+// makes it read past the string's terminating NUL (heap-buffer-overflow,
+// found by fuzz_urdf), so such documents must not reach it.
+std::size_t invalid_utf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = c == 0 ? 0 : c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (n == 0 || i + n > text.size()) return i;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
+    i += n;
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 Chain Chain::from_urdf(const std::string& xml, const std::string& source, const std::string& tip) {
+  if (const std::size_t at = invalid_utf8(xml); at != std::string::npos)
+    throw_data(source, "invalid URDF: not UTF-8 text (byte " + std::to_string(at + 1) + ")");
   Collector collector;
   urdf::ModelInterfaceSharedPtr model;
   {

@@ -1,0 +1,104 @@
+// The reader calls of the fuzz targets, shared with the regression test
+// (tests/unit/fuzz_regressions_test.cpp) so that a regression file is replayed
+// exactly as the fuzzer ran it. Each function throws dmptk::Error on bad input
+// (expected); anything else (another exception, a crash, a sanitizer report)
+// is a finding.
+#pragma once
+
+#include "dmptk/database.hpp"
+#include "dmptk/environment.hpp"
+#include "dmptk/error.hpp"
+#include "dmptk/io.hpp"
+#include "dmptk/kinematics.hpp"
+#include "dmptk/table_io.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace dmptk_fuzz {
+
+// fuzz_table_text: the input as a stream of tables (as a tool reads stdin).
+inline void table_text(std::string_view data) {
+  dmptk::Input in = dmptk::Input::from_string(std::string(data), "fuzz");
+  (void)dmptk::read_tables(in);
+}
+
+// fuzz_table_binary: the binary magic, then the input, so that every input
+// reaches the binary parser past the magic check (the corpus files are binary
+// tables without their first 8 bytes).
+inline void table_binary(std::string_view data) {
+  std::string bytes(dmptk::binary_magic, sizeof dmptk::binary_magic);
+  bytes.append(data);
+  dmptk::Input in = dmptk::Input::from_string(std::move(bytes), "fuzz");
+  (void)dmptk::read_tables(in);
+}
+
+// fuzz_db_index: the input as DIR/index.csv of a database directory (one temp
+// directory per process, without a .lock file: read_index then takes no lock).
+inline const std::string& db_dir() {
+  static const std::string dir = [] {
+    const char* base = std::getenv("TMPDIR");
+    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/dmptk-fuzz-db.XXXXXX";
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    return tmpl;
+  }();
+  // Removed at exit (libFuzzer ends with exit(); the unit test returns from main).
+  static const struct Cleanup {
+    ~Cleanup() {
+      ::unlink((dir + "/index.csv").c_str());
+      ::rmdir(dir.c_str());
+    }
+  } cleanup;
+  (void)cleanup;
+  return dir;
+}
+
+inline void db_index(std::string_view data) {
+  const std::string path = db_dir() + "/index.csv";
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + path);
+  for (std::size_t done = 0; done < data.size();) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n <= 0) { ::close(fd); throw std::runtime_error("cannot write " + path); }
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  (void)dmptk::Database::read_index(db_dir());
+}
+
+// fuzz_urdf: the input as a URDF document.
+inline void urdf(std::string_view data) { (void)dmptk::Chain::from_urdf(std::string(data), "fuzz"); }
+
+// fuzz_outcome: the input as an environment's answers, fed line by line
+// (split at '\n', without it) until the parser rejects a line.
+inline void outcome(std::string_view data) {
+  dmptk::OutcomeParser parser;
+  for (std::size_t start = 0; start <= data.size();) {
+    const std::size_t nl = data.find('\n', start);
+    const std::string_view line = data.substr(start, nl == std::string_view::npos ? std::string_view::npos : nl - start);
+    if (parser.line(line)) {
+      // A completed row must have as many values as the header has columns.
+      if (parser.row().size() != static_cast<Eigen::Index>(parser.columns().size())) std::abort();
+    }
+    if (nl == std::string_view::npos) break;
+    start = nl + 1;
+  }
+}
+
+}  // namespace dmptk_fuzz
+
+// One libFuzzer entry point calling `fn`; only dmptk::Error is caught.
+#define DMPTK_FUZZ_TARGET(fn)                                                  \
+  extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {    \
+    try {                                                                      \
+      dmptk_fuzz::fn(std::string_view(reinterpret_cast<const char*>(data), size)); \
+    } catch (const dmptk::Error&) {                                            \
+    }                                                                          \
+    return 0;                                                                  \
+  }
