@@ -72,7 +72,7 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Ro
   Eigen::VectorXd theta(theta0.size());
   if (o.method == PolicyMethod::power) {
     Power power(theta0, sigma, o.power, o.seed);
-    power.reserve(std::min<long>(o.max_rollouts, 1 << 20));
+    power.reserve(std::min<long>(o.max_rollouts, 4096));  // it grows by doubling past this
     power.add(theta0, reward0);
     int since_update = 0;
     while (!done && best.rollouts < o.max_rollouts - 1) {
