@@ -2,12 +2,13 @@
 
 #include "dmptk/table.hpp"
 
+#include <getopt.h>
 #include <sys/stat.h>
+
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <getopt.h>
 #include <iostream>
 #include <new>
 

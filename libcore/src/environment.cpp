@@ -76,12 +76,10 @@ void Environment::stop() {
 }
 
 void Environment::fail(const std::string& what) {
-  const long n = count_;
   stop();
   std::string shown = what;  // its answer may hold control bytes, even NUL
   for (char& c : shown)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  (void)n;
   throw_data("environment '" + command_ + "'", shown + " (roll-out " + std::to_string(number_) + ")");
 }
 

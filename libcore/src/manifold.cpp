@@ -44,7 +44,7 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
     const Rollouts::Result r = rollouts.roll_out(q, [&] { return movement_table(integrator, dmp, o.dt); });
     ++best.rollouts;
     const bool success = goal.reached(rollouts, r);
-    if (success || (!best.reached && r.error < best.error)) {
+    if (becomes_result(success, r.error, best.reached, best.error)) {
       best.query = q;
       best.dmp = dmp;
       best.error = r.error;

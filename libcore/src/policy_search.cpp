@@ -40,16 +40,14 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Ro
   Integrator integrator;
   Dmp dmp = start;
   bool done = false;
-  Eigen::VectorXd executed;
-  // Runs theta as executed (tau and release within their limits): that is what is logged and kept.
+  // Runs theta, and leaves it as executed (tau and release within their limits): that is what is logged and kept.
   auto run = [&](Eigen::VectorXd& theta, const char* what) {
     layout.set(theta, dmp);
-    executed = layout.get(dmp);
-    theta = executed;
+    theta = layout.get(dmp);
     const Rollouts::Result r = rollouts.roll_out(theta, [&] { return movement_table(integrator, dmp, o.dt); });
     ++best.rollouts;
     const bool success = goal.reached(rollouts, r);
-    if (success || (!best.reached && r.error < best.error)) {
+    if (becomes_result(success, r.error, best.reached, best.error)) {
       best.dmp = dmp;
       best.error = r.error;
       best.reached = success;

@@ -114,6 +114,12 @@ class Goal {
   int column_ = -1;
 };
 
+// Whether a roll-out becomes a search's result: the first that reaches the
+// goal, else one of smaller error than the result so far (the first of equal ones).
+inline bool becomes_result(bool reached, double error, bool result_reached, double result_error) {
+  return reached || (!result_reached && error < result_error);
+}
+
 // The trajectory a roll-out of `dmp` sends: integrated at `dt`, or, when dt <=
 // 0, at the DMP's sample_dt metadata (0.002 s without it).
 Table movement_table(Integrator& integrator, const Dmp& dmp, double dt);
