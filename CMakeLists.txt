@@ -42,6 +42,7 @@ set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 
 add_subdirectory(libcore)
+add_subdirectory(world)
 add_subdirectory(tools)
 add_subdirectory(share)
 include(cmake/install.cmake)

@@ -1,4 +1,4 @@
-# Google Benchmark programs (DESIGN §9). Run them with bench/run.sh <build-dir>,
+# Google Benchmark programs (doc/design.md §9). Run them with bench/run.sh <build-dir>,
 # which expects a Release build.
 find_package(benchmark REQUIRED)
 
@@ -6,6 +6,9 @@ set(DMPTK_BENCHMARKS bench_table bench_dmp bench_startup bench_world bench_gener
 foreach(bench ${DMPTK_BENCHMARKS})
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE dmptk benchmark::benchmark)
+  if(bench STREQUAL bench_world OR bench STREQUAL bench_startup)
+    target_link_libraries(${bench} PRIVATE dmptk_world)
+  endif()
   # <build>/bench/, beside <build>/lib/, so that the $ORIGIN/../lib RPATH finds libdmptk.
   set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()

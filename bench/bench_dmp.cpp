@@ -15,11 +15,11 @@
 //
 // The Part/ benchmarks (Differentiate, WithRestTail, ForcingTargets,
 // BasisNormalised, BasisActivations) split the totals into their parts.
-#include "dmptk/differentiate.hpp"
-#include "dmptk/dmp.hpp"
-#include "dmptk/fit.hpp"
-#include "dmptk/rollout.hpp"
-#include "dmptk/trajectory.hpp"
+#include "dmptk/core/differentiate.hpp"
+#include "dmptk/dmp/dmp.hpp"
+#include "dmptk/dmp/fit.hpp"
+#include "dmptk/dmp/integrator.hpp"
+#include "dmptk/core/trajectory.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -6,11 +6,11 @@
 // cached summaries and hyperparameters, build the generalizer, answer.
 #include "bench_util.hpp"
 
-#include "dmptk/database.hpp"
-#include "dmptk/example_cache.hpp"
-#include "dmptk/generalize.hpp"
-#include "dmptk/rng.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/generalize/database.hpp"
+#include "dmptk/generalize/example_cache.hpp"
+#include "dmptk/generalize/generalize.hpp"
+#include "dmptk/core/rng.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <cmath>
 #include <cstdlib>

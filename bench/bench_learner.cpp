@@ -9,6 +9,12 @@
 //                       page faults included (see BM_power_run)
 //   Cmaes/rollout/n:36  one CMA-ES roll-out: ask(), tell(cost); the generation update (every
 //                       lambda = 14 tells) is amortized over the roll-outs
+//   Search/<method>     whole runs of search_policy (the learning layer's loop, as
+//                       power-learn runs it) over an in-process FunctionEvaluation whose
+//                       outcome is theta itself, target 0: 36 parameters (w of 3 DOFs x 11
+//                       basis functions and 3 goals), 1,000 roll-outs per run, no log; the
+//                       time of a run divided by 1,000 is what the learner costs per roll-out
+//                       beyond the environment (see BM_search)
 //   Part/...            the pieces: explore(), update() alone, ask() alone, and the stand-in
 //                       reward exp(-|theta|) (which the roll-out rows include)
 //
@@ -16,9 +22,11 @@
 // calloc, realloc and the aligned allocators, which operator new and Eigen's allocator both
 // end in), from the counting malloc below. PoWER's update() is documented allocation-free
 // once the store has room; the Power rows check it for the whole roll-out.
-#include "dmptk/cmaes.hpp"
-#include "dmptk/power.hpp"
-#include "dmptk/rng.hpp"
+#include "dmptk/learn/cmaes.hpp"
+#include "dmptk/learn/evaluation.hpp"
+#include "dmptk/learn/policy_search.hpp"
+#include "dmptk/learn/power.hpp"
+#include "dmptk/core/rng.hpp"
 
 #include "bench_util.hpp"
 
@@ -306,6 +314,46 @@ void BM_reward(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_reward)->Name("Part/reward")->Unit(benchmark::kMicrosecond);
+
+// Whole runs of the real loop: search_policy over a Search with a FunctionEvaluation
+// (outcome = theta, target 0, so the error is |theta| as in the stand-in reward), 1,000
+// roll-outs, a new seed each run. Includes what the rows above leave out: ThetaLayout's
+// set/get of theta into the DMP, the Search's scoring, goal and best-keeping (a copy of
+// the DMP whenever a roll-out becomes the best), the learner's construction. The
+// trajectory is never integrated (the evaluation does not ask for it). Counter
+// `per_rollout`: the CPU time per roll-out.
+void BM_search(benchmark::State& state) {
+  const auto method = static_cast<dmptk::PolicyMethod>(state.range(0));
+  dmptk::Dmp start;
+  start.dofs = {"s1", "s2", "e1"};
+  start.y0 = Eigen::VectorXd::Zero(3);
+  start.g = Eigen::VectorXd::Constant(3, 0.5);
+  start.w = Eigen::MatrixXd::Constant(11, 3, 0.5);
+  const dmptk::ThetaLayout layout(start, {"w", "g"});
+  std::vector<std::string> columns;
+  std::vector<std::pair<std::string, double>> zero;
+  for (const std::string& name : layout.names()) {
+    columns.push_back("o." + name);
+    zero.emplace_back("o." + name, 0.0);
+  }
+  const dmptk::Target target = dmptk::Target::from(zero);
+  dmptk::FunctionEvaluation evaluation(columns, [](const Eigen::VectorXd& theta) { return theta; });
+  dmptk::PolicySearchOptions options;
+  options.method = method;
+  for (auto _ : state) {
+    dmptk::Search::Options so;
+    so.max_rollouts = kKept;
+    dmptk::Search search(evaluation, target, dmptk::Goal(1e-12), layout.names(), dmptk::RolloutLog(), so);
+    const dmptk::PolicySearchResult result = dmptk::search_policy(start, layout, search, options);
+    benchmark::DoNotOptimize(result.error);
+    ++options.seed;
+  }
+  state.counters["params"] = static_cast<double>(layout.size());
+  state.counters["per_rollout"] = benchmark::Counter(static_cast<double>(kKept),
+                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_search)->Name("Search/power")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_search)->Name("Search/cmaes")->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The counting malloc must see libdmptk's allocations (Eigen's and std::vector's), or
 // the `allocs` counters mean nothing: a Power built in libdmptk allocates its vectors.

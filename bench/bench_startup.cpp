@@ -21,10 +21,10 @@
 // swing); track-ball, what `throw-sim --camera 120 --noise 0.005 --outliers 0.05`
 // writes for 200 copies of `throw-sim --plan 3,0` (200 noise draws of one
 // flight). The row marked stdin:file reads a file instead of a pipe.
-#include "dmptk/cup.hpp"
-#include "dmptk/io.hpp"
-#include "dmptk/table_io.hpp"
-#include "dmptk/trajectory.hpp"
+#include "dmptk/world/cup.hpp"
+#include "dmptk/core/io.hpp"
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/core/trajectory.hpp"
 
 #include <benchmark/benchmark.h>
 

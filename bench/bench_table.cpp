@@ -12,10 +12,10 @@
 // while the timer is paused). The *File variants read the same bytes from a
 // file in the page cache through Input::open, the path a tool takes. Writes go
 // through Output::to_string + write_table (+ flush).
-#include "dmptk/io.hpp"
-#include "dmptk/rng.hpp"
-#include "dmptk/table.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/core/io.hpp"
+#include "dmptk/core/rng.hpp"
+#include "dmptk/core/table.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -14,16 +14,16 @@
 //                       5 mm noise, 5 % outliers, seed 1, exactly what throw-sim --camera 120 --noise
 //                       0.005 --outliers 0.05 writes), Huber, Cauchy, and the drag model
 // Part/... and Flight/... break the throw down (kinematics, flight) for profiling.
-#include "dmptk/ballistics.hpp"
-#include "dmptk/camera.hpp"
-#include "dmptk/cup.hpp"
-#include "dmptk/kinematics.hpp"
-#include "dmptk/rng.hpp"
-#include "dmptk/table_io.hpp"
-#include "dmptk/throw_plan.hpp"
-#include "dmptk/throwing.hpp"
-#include "dmptk/tracking.hpp"
-#include "dmptk/trajectory.hpp"
+#include "dmptk/world/ballistics.hpp"
+#include "dmptk/world/camera.hpp"
+#include "dmptk/world/cup.hpp"
+#include "dmptk/world/kinematics.hpp"
+#include "dmptk/core/rng.hpp"
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/world/throw_plan.hpp"
+#include "dmptk/world/throwing.hpp"
+#include "dmptk/world/tracking.hpp"
+#include "dmptk/core/trajectory.hpp"
 
 #include "bench_util.hpp"
 

@@ -1,12 +1,13 @@
 # make install / the .deb: tools, libdmptk with its headers, a CMake package
-# (find_package(dmptk) -> dmptk::dmptk) and a pkg-config file, man pages,
+# (find_package(dmptk) -> dmptk::dmptk, the method library, and dmptk::world,
+# the simulated world over it) and a pkg-config file, man pages,
 # the shipped data and experiments under share/dmptk, bash completion.
 include(CMakePackageConfigHelpers)
-install(TARGETS dmptk EXPORT dmptkTargets
+install(TARGETS dmptk dmptk_world EXPORT dmptkTargets
         LIBRARY DESTINATION lib
         INCLUDES DESTINATION include)
 install(TARGETS ${DMPTK_TOOLS} RUNTIME DESTINATION bin)
-install(DIRECTORY libcore/include/dmptk DESTINATION include)
+install(DIRECTORY libcore/include/dmptk world/include/dmptk DESTINATION include)
 install(EXPORT dmptkTargets NAMESPACE dmptk:: DESTINATION lib/cmake/dmptk)
 configure_package_config_file(cmake/dmptkConfig.cmake.in ${PROJECT_BINARY_DIR}/dmptkConfig.cmake
                               INSTALL_DESTINATION lib/cmake/dmptk)
@@ -16,8 +17,10 @@ install(FILES ${PROJECT_BINARY_DIR}/dmptkConfig.cmake ${PROJECT_BINARY_DIR}/dmpt
 # pkg-config: the prefix is substituted at install time (make install PREFIX=...).
 install(CODE "
   set(PROJECT_VERSION ${PROJECT_VERSION})
-  configure_file(${PROJECT_SOURCE_DIR}/cmake/dmptk.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/dmptk.pc @ONLY)
-  file(INSTALL ${PROJECT_BINARY_DIR}/pkgconfig/dmptk.pc DESTINATION \${CMAKE_INSTALL_PREFIX}/lib/pkgconfig)")
+  foreach(pc dmptk dmptk-world)
+    configure_file(${PROJECT_SOURCE_DIR}/cmake/\${pc}.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/\${pc}.pc @ONLY)
+    file(INSTALL ${PROJECT_BINARY_DIR}/pkgconfig/\${pc}.pc DESTINATION \${CMAKE_INSTALL_PREFIX}/lib/pkgconfig)
+  endforeach()")
 install(DIRECTORY man/ DESTINATION share/man FILES_MATCHING PATTERN "*.[157]")
 install(DIRECTORY data/ DESTINATION share/dmptk PATTERN cache EXCLUDE)
 install(DIRECTORY share/experiments DESTINATION share/dmptk PATTERN results EXCLUDE)

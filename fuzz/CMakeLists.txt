@@ -2,7 +2,7 @@
 # See fuzz/README.md.
 foreach(name fuzz_table_text fuzz_table_binary fuzz_db_index fuzz_urdf fuzz_outcome)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE dmptk)
+  target_link_libraries(${name} PRIVATE dmptk_world)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()

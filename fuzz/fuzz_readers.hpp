@@ -5,12 +5,12 @@
 // is a finding.
 #pragma once
 
-#include "dmptk/database.hpp"
-#include "dmptk/environment.hpp"
-#include "dmptk/error.hpp"
-#include "dmptk/io.hpp"
-#include "dmptk/kinematics.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/generalize/database.hpp"
+#include "dmptk/learn/environment.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/io.hpp"
+#include "dmptk/world/kinematics.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

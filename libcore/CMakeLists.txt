@@ -1,43 +1,41 @@
+# libdmptk, the method library (dmptk::dmptk): tables, the DMP, fitting,
+# generalization, the database, the learners and the environment protocol.
+# Its layers are folders (core <- dmp <- generalize <- learn, doc/design.md §2);
+# it knows neither the simulated world (world/) nor the command line (tools/common/).
 add_library(dmptk SHARED
-  src/ballistics.cpp
-  src/camera.cpp
-  src/cli.cpp
-  src/cmaes.cpp
-  src/cup.cpp
-  src/database.cpp
-  src/differentiate.cpp
-  src/dmp.cpp
-  src/example_cache.cpp
-  src/environment.cpp
-  src/error.cpp
-  src/fit.cpp
-  src/generalize.cpp
-  src/gp.cpp
-  src/hull.cpp
-  src/io.cpp
-  src/kinematics.cpp
-  src/manifold.cpp
-  src/policy_search.cpp
-  src/power.cpp
-  src/rng.cpp
-  src/rollouts.cpp
-  src/rollout.cpp
-  src/table.cpp
-  src/table_io.cpp
-  src/theta.cpp
-  src/throw_plan.cpp
-  src/throwing.cpp
-  src/tracking.cpp
-  src/trajectory.cpp
+  src/core/differentiate.cpp
+  src/core/error.cpp
+  src/core/io.cpp
+  src/core/rng.cpp
+  src/core/table.cpp
+  src/core/table_io.cpp
+  src/core/trajectory.cpp
+  src/dmp/dmp.cpp
+  src/dmp/fit.cpp
+  src/dmp/integrator.cpp
+  src/dmp/theta.cpp
+  src/generalize/database.cpp
+  src/generalize/example_cache.cpp
+  src/generalize/generalize.cpp
+  src/generalize/gp.cpp
+  src/generalize/hull.cpp
+  src/learn/cmaes.cpp
+  src/learn/environment.cpp
+  src/learn/evaluation.cpp
+  src/learn/goal.cpp
+  src/learn/manifold.cpp
+  src/learn/policy_search.cpp
+  src/learn/power.cpp
+  src/learn/rollout_log.cpp
+  src/learn/search.cpp
+  src/learn/target.cpp
 )
 add_library(dmptk::dmptk ALIAS dmptk)
 target_include_directories(dmptk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(dmptk PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres ${urdfdom_LIBRARIES})
-target_include_directories(dmptk SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_compile_definitions(dmptk PRIVATE DMPTK_VERSION="${PROJECT_VERSION}"
-  DMPTK_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_include_directories(dmptk PRIVATE internal)
+target_link_libraries(dmptk PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres)
 set_target_properties(dmptk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 # Keep Ceres' (static) symbols out of libdmptk's dynamic symbol table, and drop
 # unneeded shared libraries: a tool's start-up is mostly the dynamic loader's work.

@@ -1,7 +1,25 @@
-set(DMPTK_TOOLS dmp-fit dmp-run dmp-db dmp-generalize manifold-learn power-learn throw-sim track-ball cup-sim)
-foreach(tool ${DMPTK_TOOLS})
+# The tools' common code, static libraries of the build (not installed):
+# dmptk_cli, option parsing, the run wrapper and the learners' shared options,
+# over libdmptk; dmptk_cli_world, the world tools' option values, over
+# libdmptk_world. A tool links only what it uses.
+add_library(dmptk_cli STATIC common/cli.cpp common/learner.cpp)
+target_include_directories(dmptk_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dmptk_cli PUBLIC dmptk)
+target_compile_definitions(dmptk_cli PRIVATE DMPTK_VERSION="${PROJECT_VERSION}"
+  DMPTK_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_library(dmptk_cli_world STATIC common/world_options.cpp)
+target_link_libraries(dmptk_cli_world PUBLIC dmptk_cli dmptk_world)
+
+set(DMPTK_METHOD_TOOLS dmp-fit dmp-run dmp-db dmp-generalize manifold-learn power-learn)
+set(DMPTK_WORLD_TOOLS throw-sim track-ball cup-sim)
+set(DMPTK_TOOLS ${DMPTK_METHOD_TOOLS} ${DMPTK_WORLD_TOOLS})
+foreach(tool ${DMPTK_METHOD_TOOLS})
   add_executable(${tool} ${tool}.cpp)
-  target_link_libraries(${tool} PRIVATE dmptk)
+  target_link_libraries(${tool} PRIVATE dmptk_cli)
+endforeach()
+foreach(tool ${DMPTK_WORLD_TOOLS})
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE dmptk_cli_world)
 endforeach()
 set(DMPTK_TOOLS ${DMPTK_TOOLS} PARENT_SCOPE)
 add_custom_target(tools DEPENDS ${DMPTK_TOOLS})

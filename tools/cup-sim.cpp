@@ -1,9 +1,10 @@
-// cup-sim: the ball-in-a-cup environment (DESIGN §5, §7). Cup trajectories
+// cup-sim: the ball-in-a-cup environment (doc/design.md §5, §7). Cup trajectories
 // (t,x,z) in, one outcome row per trajectory out; --plan writes the paper's
 // two demonstration swings instead.
-#include "dmptk/cli.hpp"
-#include "dmptk/cup.hpp"
-#include "dmptk/table_io.hpp"
+#include "common/cli.hpp"
+#include "dmptk/world/cup.hpp"
+#include "dmptk/world/outcome.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 
@@ -94,7 +95,7 @@ int main(int argc, char** argv) {
     Output out = Output::open(output);
     std::optional<Output> trace_out;
     if (!trace_path.empty()) trace_out.emplace(Output::open(trace_path));
-    RowWriter rows(out, {{"kind", "cup-outcome"}}, {"caught", "miss", "closest", "time"});
+    RowWriter rows(out, {{"kind", "cup-outcome"}}, cup_outcome_columns());
     long count = 0;
     std::vector<CupSample> path;
     while (std::optional<Table> table = read_table(in)) {
@@ -107,8 +108,7 @@ int main(int argc, char** argv) {
         outcome = simulate_cup(table->data.col(ct), table->data.col(cx), table->data.col(cz), world,
                                trace_out ? &path : nullptr);
       });
-      const double row[] = {outcome.caught ? 1.0 : 0.0, outcome.miss, outcome.closest, outcome.time};
-      rows.write_row(row);
+      rows.write_row(cup_outcome_row(outcome));
       out.flush();
       if (trace_out) {
         Table tr;

@@ -1,7 +1,7 @@
-// dmp-db: the example database (DESIGN §6): init, add, list, check, rm.
-#include "dmptk/cli.hpp"
-#include "dmptk/database.hpp"
-#include "dmptk/table_io.hpp"
+// dmp-db: the example database (doc/design.md §6): init, add, list, check, rm.
+#include "common/cli.hpp"
+#include "dmptk/generalize/database.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 

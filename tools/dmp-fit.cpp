@@ -1,7 +1,7 @@
 // dmp-fit: a demonstration (trajectory table) -> one dmp row (paper eqs. (1)-(4)).
-#include "dmptk/cli.hpp"
-#include "dmptk/fit.hpp"
-#include "dmptk/table_io.hpp"
+#include "common/cli.hpp"
+#include "dmptk/dmp/fit.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 

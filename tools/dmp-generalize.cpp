@@ -1,10 +1,10 @@
 // dmp-generalize: queries -> one dmp row each, by statistical generalization
 // over the examples of a database (paper eq. (6), section II).
-#include "dmptk/cli.hpp"
-#include "dmptk/database.hpp"
-#include "dmptk/example_cache.hpp"
-#include "dmptk/generalize.hpp"
-#include "dmptk/table_io.hpp"
+#include "common/cli.hpp"
+#include "dmptk/generalize/database.hpp"
+#include "dmptk/generalize/example_cache.hpp"
+#include "dmptk/generalize/generalize.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 

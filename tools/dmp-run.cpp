@@ -1,7 +1,7 @@
 // dmp-run: dmp rows -> one trajectory table each (integration of eqs. (1)-(3)).
-#include "dmptk/cli.hpp"
-#include "dmptk/rollout.hpp"
-#include "dmptk/table_io.hpp"
+#include "common/cli.hpp"
+#include "dmptk/dmp/integrator.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 

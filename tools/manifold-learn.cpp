@@ -1,13 +1,13 @@
 // manifold-learn: stage 2 (section III): search the query q of the
 // generalization (eq. 6) until the environment's outcome meets the target.
-#include "dmptk/cli.hpp"
-#include "dmptk/database.hpp"
-#include "dmptk/example_cache.hpp"
-#include "dmptk/manifold.hpp"
-#include "dmptk/table_io.hpp"
+#include "common/cli.hpp"
+#include "common/learner.hpp"
+#include "dmptk/generalize/database.hpp"
+#include "dmptk/generalize/example_cache.hpp"
+#include "dmptk/learn/manifold.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
-#include <unistd.h>
 
 #include <cstdio>
 
@@ -49,41 +49,30 @@ int main(int argc, char** argv) {
     cli::GeneralizationOptions generalization;
     GeneralizeOptions& generalize = generalization.generalize;
     ManifoldOptions learn;
-    std::string db, success, output = "-";
+    cli::LearnerOptions run(100);
+    std::string db;
     std::vector<double> start;
-    bool quiet = false;
-    TableFormat format = TableFormat::text;
-    enum { precision = 256, success_opt, max_rollouts, rate, perturbation, start_opt, dt, binary };
-    cli::RolloutOptions rollout;
+    enum { rate = 256, perturbation, start_opt };
+    using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code, cli::binary_code;
     const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options(cli::with_rollout_options({
         {"db", required_argument, nullptr, 'd'},               {"method", required_argument, nullptr, 'm'},
-        {"precision", required_argument, nullptr, precision},  {"success", required_argument, nullptr, success_opt},
-        {"max-rollouts", required_argument, nullptr, max_rollouts}, {"rate", required_argument, nullptr, rate},
+        {"precision", required_argument, nullptr, precision_code}, {"success", required_argument, nullptr, success_code},
+        {"max-rollouts", required_argument, nullptr, max_rollouts_code}, {"rate", required_argument, nullptr, rate},
         {"perturbation", required_argument, nullptr, perturbation}, {"start", required_argument, nullptr, start_opt},
-        {"dt", required_argument, nullptr, dt},                {"output", required_argument, nullptr, 'o'},
-        {"binary", no_argument, nullptr, binary},              {"quiet", no_argument, nullptr, 'q'},
+        {"dt", required_argument, nullptr, dt_code},           {"output", required_argument, nullptr, 'o'},
+        {"binary", no_argument, nullptr, binary_code},         {"quiet", no_argument, nullptr, 'q'},
         {"help", no_argument, nullptr, 'h'},                   {"version", no_argument, nullptr, 'V'}})));
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":d:t:e:m:n:o:qhV", longs.data(), nullptr)) != -1;) {
-      if (model.handle(c, optarg) || generalization.handle(c, optarg) || rollout.handle(c, optarg)) continue;
+      if (model.handle(c, optarg) || generalization.handle(c, optarg) || run.handle(c, optarg)) continue;
       switch (c) {
         case 'd': db = optarg; break;
         case 'm':
           learn.method = static_cast<ManifoldMethod>(cli::parse_choice("--method", optarg, {"fd", "const", "secant"}));
           break;
-        case precision: learn.precision = cli::parse_positive("--precision", optarg); break;
-        case success_opt:
-          if (!valid_name(optarg)) throw_usage("--success: '" + std::string(optarg) + "' is not a column name");
-          success = optarg;
-          break;
-        case max_rollouts: learn.max_rollouts = cli::parse_int("--max-rollouts", optarg, 1, 1000000000); break;
         case rate: learn.rate = cli::parse_positive("--rate", optarg); break;
         case perturbation: learn.perturbation = cli::parse_positive("--perturbation", optarg); break;
         case start_opt: start = cli::parse_numbers("--start", optarg, 1, 1000); break;
-        case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
-        case 'o': output = cli::output_path(optarg); break;
-        case binary: format = TableFormat::binary; break;
-        case 'q': quiet = true; break;
         case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::amplitude).c_str(), stdout); return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
@@ -91,10 +80,8 @@ int main(int argc, char** argv) {
     }
     if (optind < argc) throw_usage("manifold-learn takes no FILE");
     if (db.empty()) throw_usage("--db DIR is required");
-    Target target = rollout.target();
-    Rollouts::Options& roll = rollout.roll;
-    if (output != "-" && (cli::same_file(output, roll.log) || cli::same_file(output, roll.resume)))
-      throw_usage("-o and the log name the same file");
+    Target target = run.rollout.target();
+    run.check_output();
     model.finish();
     generalize.fit = model.fit;
 
@@ -114,33 +101,20 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> warnings;
     const Generalizer& generalizer = model_of_db.for_query(initial, 0, warnings);
-    if (!quiet)
+    if (!run.quiet)
       for (const auto& w : warnings) std::fprintf(stderr, "manifold-learn: warning: %s\n", w.c_str());
-    const char* method = learn.method == ManifoldMethod::fd ? "fd" : learn.method == ManifoldMethod::const_rate ? "const" : "secant";
-    roll.metadata = {{"tool", "manifold-learn"}, {"db", db}, {"target", rollout.target_text}, {"method", method}};
-    roll.warn = [&](const std::string& what) {
-      if (!quiet) std::fprintf(stderr, "manifold-learn: warning: %s\n", what.c_str());
-    };
-    if (!success.empty()) roll.required.push_back(success);
-    Rollouts rollouts(roll, target, index.query_names);
-    learn.success = success;
-    const bool show = !quiet && ::isatty(STDERR_FILENO);
+    cli::Run learning(run, target, Goal(run.precision, run.success), index.query_names,
+                      {{"tool", "manifold-learn"}, {"db", db}, {"target", run.rollout.target_text},
+                       {"method", to_string(learn.method)}});
     const ManifoldResult result =
-        learn_on_manifold(generalizer, index.queries, index.query_names, initial, rollouts, learn, [&](const std::string& line) {
-          if (show) std::fprintf(stderr, "manifold-learn: %s\n", line.c_str());
-        });
+        learn_on_manifold(generalizer, index.queries, index.query_names, initial, learning.search(), learn);
     Dmp learned = result.dmp;
-    learned.extra_metadata.emplace_back("learned_error", format_number(result.error));
-    learned.extra_metadata.emplace_back("reached", result.reached ? "1" : "0");
-    learned.extra_metadata.emplace_back("rollouts", std::to_string(result.rollouts));
-    learned.extra_metadata.emplace_back("updates", std::to_string(result.updates));
+    cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts, result.updates);
     std::string q_text;
     for (Eigen::Index i = 0; i < result.query.size(); ++i) q_text += (i ? "," : "") + format_number(result.query[i]);
     learned.extra_metadata.emplace_back("query", q_text);
-    Output out = Output::open(output);
-    write_table(out, dmps_to_table({learned}), format);
-    out.commit();
-    if (!quiet)
+    cli::write_learned(run, learned);
+    if (!run.quiet)
       std::fprintf(stderr, "manifold-learn: %s: error %s after %ld roll-outs (%ld updates), q = %s\n",
                    result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
                    result.updates, q_text.c_str());

@@ -1,11 +1,11 @@
 // power-learn: stage 3 (section IV): reinforcement learning of the DMP's
 // parameters theta themselves, by PoWER (eq. 13) or CMA-ES.
-#include "dmptk/cli.hpp"
-#include "dmptk/policy_search.hpp"
-#include "dmptk/table_io.hpp"
+#include "common/cli.hpp"
+#include "common/learner.hpp"
+#include "dmptk/learn/policy_search.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -56,14 +56,12 @@ int main(int argc, char** argv) {
   return dmptk::cli::run("power-learn", [&] {
     using namespace dmptk;
     PolicySearchOptions learn;
-    cli::RolloutOptions rollout;
-    std::string tolerance_text, output = "-";
+    cli::LearnerOptions run(200);
+    std::string tolerance_text;
     std::vector<std::string> groups = {"w", "g", "tau"};
     double reward_scale = 1;
-    bool quiet = false;
-    TableFormat format = TableFormat::text;
-    enum { reward_scale_opt = 256, sigma, decay, adapt, clip, best, per_update,
-           population, precision, tolerance, success_opt, max_rollouts, dt, binary };
+    enum { reward_scale_opt = 256, sigma, decay, adapt, clip, best, per_update, population, tolerance };
+    using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code, cli::binary_code;
     std::vector<option> longs = cli::with_rollout_options({
         {"reward-scale", required_argument, nullptr, reward_scale_opt},
         {"method", required_argument, nullptr, 'm'},        {"learn", required_argument, nullptr, 'l'},
@@ -71,10 +69,10 @@ int main(int argc, char** argv) {
         {"adapt-variance", no_argument, nullptr, adapt},    {"sigma-clip", required_argument, nullptr, clip},
         {"best", required_argument, nullptr, best},         {"rollouts-per-update", required_argument, nullptr, per_update},
         {"population", required_argument, nullptr, population}, {"seed", required_argument, nullptr, 's'},
-        {"precision", required_argument, nullptr, precision}, {"success", required_argument, nullptr, success_opt},
+        {"precision", required_argument, nullptr, precision_code}, {"success", required_argument, nullptr, success_code},
         {"tolerance", required_argument, nullptr, tolerance},
-        {"max-rollouts", required_argument, nullptr, max_rollouts}, {"dt", required_argument, nullptr, dt},
-        {"output", required_argument, nullptr, 'o'},        {"binary", no_argument, nullptr, binary},
+        {"max-rollouts", required_argument, nullptr, max_rollouts_code}, {"dt", required_argument, nullptr, dt_code},
+        {"output", required_argument, nullptr, 'o'},        {"binary", no_argument, nullptr, binary_code},
         {"quiet", no_argument, nullptr, 'q'},               {"help", no_argument, nullptr, 'h'},
         {"version", no_argument, nullptr, 'V'}});
     longs.push_back({nullptr, 0, nullptr, 0});
@@ -86,7 +84,7 @@ int main(int argc, char** argv) {
         if (o.name && o.val == c) name = o.name;
       if (c == decay || c == adapt || c == clip || c == best || c == per_update) power_only.emplace_back(name);
       if (c == population) cmaes_only.emplace_back(name);
-      if (rollout.handle(c, optarg)) continue;
+      if (run.handle(c, optarg)) continue;
       switch (c) {
         case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
         case 'm': learn.method = static_cast<PolicyMethod>(cli::parse_choice("--method", optarg, {"power", "cmaes"})); break;
@@ -113,27 +111,16 @@ int main(int argc, char** argv) {
         case per_update: learn.rollouts_per_update = cli::parse_int("--rollouts-per-update", optarg, 1, 1000000); break;
         case population: learn.population = cli::parse_int("--population", optarg, 2, 1000000); break;
         case 's': learn.seed = cli::parse_seed("--seed", optarg); break;
-        case precision: learn.precision = cli::parse_positive("--precision", optarg); break;
         case tolerance:
           tolerance_text = optarg;
           if (tolerance_text.empty()) throw_usage("--tolerance names no columns");
           break;
-        case success_opt:
-          if (!valid_name(optarg)) throw_usage("--success: '" + std::string(optarg) + "' is not a column name");
-          learn.success = optarg;
-          break;
-        case max_rollouts: learn.max_rollouts = cli::parse_int("--max-rollouts", optarg, 1, 1000000000); break;
-        case dt: learn.dt = cli::parse_positive("--dt", optarg); break;
-        case 'o': output = cli::output_path(optarg); break;
-        case binary: format = TableFormat::binary; break;
-        case 'q': quiet = true; break;
         case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::none).c_str(), stdout); return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }
     }
-    Target target = rollout.target();
-    Rollouts::Options& roll = rollout.roll;
+    Target target = run.rollout.target();
     if (learn.method == PolicyMethod::power && !cmaes_only.empty())
       throw_usage("--" + cmaes_only[0] + " is an option of --method cmaes");
     if (learn.method == PolicyMethod::cmaes && !power_only.empty())
@@ -141,12 +128,12 @@ int main(int argc, char** argv) {
     if (learn.power.adapt_variance && learn.power.decay != 1) throw_usage("--decay and --adapt-variance are two schedules of sigma; give one");
     if (!learn.power.adapt_variance && std::find(power_only.begin(), power_only.end(), "sigma-clip") != power_only.end())
       throw_usage("--sigma-clip bounds the adapted sigma: it needs --adapt-variance");
-    if (output != "-" && (cli::same_file(output, roll.log) || cli::same_file(output, roll.resume)))
-      throw_usage("-o and the log name the same file");
+    run.check_output();
     target.reward_scale = reward_scale;
+    std::vector<Goal::Tolerance> tolerances;
     if (!tolerance_text.empty()) {
-      if (!learn.success.empty()) throw_usage("--tolerance and --success are two different goals; give one");
-      learn.tolerances = Goal::parse_tolerances(tolerance_text, target);
+      if (!run.success.empty()) throw_usage("--tolerance and --success are two different goals; give one");
+      tolerances = cli::parse_tolerances(tolerance_text, target);
     }
 
     Input in = Input::open(cli::single_input(argc, argv, optind));
@@ -158,36 +145,24 @@ int main(int argc, char** argv) {
     start.check(tables[0].origin);
     const ThetaLayout layout(start, groups);
 
-    const char* method = learn.method == PolicyMethod::power ? "power" : "cmaes";
+    const char* method = to_string(learn.method);
     std::string learned_groups;
     for (const auto& g : groups) learned_groups.append(learned_groups.empty() ? "" : ",").append(g);
-    roll.metadata = {{"tool", "power-learn"}, {"target", rollout.target_text}, {"method", method},
-                     {"learn", learned_groups}, {"seed", std::to_string(learn.seed)}};
-    roll.warn = [&](const std::string& what) {
-      if (!quiet) std::fprintf(stderr, "power-learn: warning: %s\n", what.c_str());
-    };
-    if (!learn.success.empty()) roll.required.push_back(learn.success);
-    Rollouts rollouts(roll, target, layout.names());
-    const bool show = !quiet && ::isatty(STDERR_FILENO);
-    const PolicySearchResult result = search_policy(start, layout, rollouts, learn, [&](const std::string& line) {
-      if (show) std::fprintf(stderr, "power-learn: %s\n", line.c_str());
-    });
+    cli::Run learning(run, target, Goal(run.precision, run.success, std::move(tolerances)), layout.names(),
+                      {{"tool", "power-learn"}, {"target", run.rollout.target_text}, {"method", method},
+                       {"learn", learned_groups}, {"seed", std::to_string(learn.seed)}});
+    const PolicySearchResult result = search_policy(start, layout, learning.search(), learn);
     Dmp learned = result.dmp;
     std::erase_if(learned.extra_metadata, [](const auto& kv) {  // a learner's, from the start: stale now
       for (const char* key : {"learned_error", "reached", "rollouts", "updates", "method", "mean_error", "query"})
         if (kv.first == key) return true;
       return false;
     });
-    learned.extra_metadata.emplace_back("learned_error", format_number(result.error));
-    learned.extra_metadata.emplace_back("reached", result.reached ? "1" : "0");
-    learned.extra_metadata.emplace_back("rollouts", std::to_string(result.rollouts));
-    learned.extra_metadata.emplace_back("updates", std::to_string(result.updates));
+    cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts, result.updates);
     learned.extra_metadata.emplace_back("method", method);
     if (result.mean_error >= 0) learned.extra_metadata.emplace_back("mean_error", format_number(result.mean_error));
-    Output out = Output::open(output);
-    write_table(out, dmps_to_table({learned}), format);
-    out.commit();
-    if (!quiet)
+    cli::write_learned(run, learned);
+    if (!run.quiet)
       std::fprintf(stderr, "power-learn: %s: error %s after %ld roll-out%s (%ld update%s, %ld parameters)\n",
                    result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
                    result.rollouts == 1 ? "" : "s", result.updates, result.updates == 1 ? "" : "s", static_cast<long>(layout.size()));

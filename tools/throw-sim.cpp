@@ -1,12 +1,14 @@
-// throw-sim: the throwing environment (DESIGN §5, §7). Trajectory tables in,
+// throw-sim: the throwing environment (doc/design.md §5, §7). Trajectory tables in,
 // one outcome row (or one observation table) per trajectory out; --plan
 // writes throwing trajectories instead.
-#include "dmptk/camera.hpp"
-#include "dmptk/cli.hpp"
-#include "dmptk/rng.hpp"
-#include "dmptk/table_io.hpp"
-#include "dmptk/throw_plan.hpp"
-#include "dmptk/throwing.hpp"
+#include "dmptk/world/camera.hpp"
+#include "common/cli.hpp"
+#include "common/world_options.hpp"
+#include "dmptk/core/rng.hpp"
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/world/throw_plan.hpp"
+#include "dmptk/world/outcome.hpp"
+#include "dmptk/world/throwing.hpp"
 
 #include <getopt.h>
 
@@ -59,28 +61,6 @@ Output:
 
 Angles are in radians; lengths in metres. See throw-sim(1) and dmptk-table(5).
 )";
-
-const std::vector<std::string> outcome_columns = {
-    "landed",     "x",          "y",          "angle",      "t_flight",       "t_land",        "t_release",
-    "release.x",  "release.y",  "release.z",  "release.vx", "release.vy",     "release.vz",    "limit_position",
-    "limit_velocity"};
-
-// Row of the outcome table. A ball that never comes down through the plane
-// (it is above the flight's apex): landed 0, x, y and t_flight of the apex.
-std::vector<double> outcome_row(const dmptk::ThrowOutcome& o, const dmptk::FlightOptions& flight) {
-  Eigen::Vector3d at = o.crossing.position;
-  double t = o.crossing.time, angle = o.crossing.angle;
-  if (!o.landed) {
-    t = std::max(0.0, o.release_velocity.z() / flight.gravity);
-    Eigen::Vector3d v;
-    dmptk::flight_state(o.release_position, o.release_velocity, t, flight, at, v);
-    angle = 0;
-  }
-  const Eigen::Vector3d& p = o.release_position;
-  const Eigen::Vector3d& v = o.release_velocity;
-  return {o.landed ? 1.0 : 0.0, at.x(), at.y(), angle, t, o.release_time + t, o.release_time,
-          p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), o.limit_position, o.limit_velocity};
-}
 
 }  // namespace
 
@@ -204,7 +184,7 @@ int main(int argc, char** argv) {
 
     Input in = Input::open(cli::single_input(argc, argv, optind));
     Output out = Output::open(output);
-    RowWriter rows(out, {{"kind", "throw-outcome"}}, outcome_columns);
+    RowWriter rows(out, {{"kind", "throw-outcome"}}, throw_outcome_columns());
     Rng rng(seed);
     long count = 0;
     while (std::optional<Table> table = read_table(in)) {
@@ -225,7 +205,7 @@ int main(int argc, char** argv) {
                                                  outcome.release_time, flight_time, world.flight, camera, rng);
         write_table(out, observations_to_table(seen, camera.rate), format);
       } else {
-        rows.write_row(outcome_row(outcome, world.flight));
+        rows.write_row(throw_outcome_row(outcome, world.flight));
       }
       out.flush();
       ++count;

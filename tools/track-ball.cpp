@@ -1,8 +1,10 @@
 // track-ball: observations of a flying ball in, one outcome row per table out,
-// from a robust ballistic fit (DESIGN §7: the vision system).
-#include "dmptk/cli.hpp"
-#include "dmptk/table_io.hpp"
-#include "dmptk/tracking.hpp"
+// from a robust ballistic fit (doc/design.md §7: the vision system).
+#include "common/cli.hpp"
+#include "common/world_options.hpp"
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/world/outcome.hpp"
+#include "dmptk/world/tracking.hpp"
 
 #include <getopt.h>
 
@@ -34,9 +36,6 @@ the observations fit.
 
 See track-ball(1) and dmptk-table(5).
 )";
-
-const std::vector<std::string> outcome_columns = {"landed", "x",        "y",       "angle",       "t_flight",
-                                                  "t_land", "residual", "inliers", "observations"};
 
 }  // namespace
 
@@ -75,7 +74,7 @@ int main(int argc, char** argv) {
     }
     Input in = Input::open(cli::single_input(argc, argv, optind));
     Output out = Output::open(output);
-    RowWriter rows(out, {{"kind", "throw-outcome"}}, outcome_columns);
+    RowWriter rows(out, {{"kind", "throw-outcome"}}, tracked_outcome_columns());
     FlightOptions flight = track.flight();
     flight.plane_height = plane_height;
     long count = 0;
@@ -94,18 +93,7 @@ int main(int argc, char** argv) {
         xyz.col(2) = table->data.col(cz);
         fit = fit_ballistic(table->data.col(ct), xyz, track);
       });
-      const PlaneCrossing c = plane_crossing(fit.p0, fit.v0, flight);
-      Eigen::Vector3d at = c.position;
-      double t = c.time, angle = c.angle;
-      if (!c.found) {  // the plane is above the flight: report the apex, as throw-sim does
-        t = std::max(0.0, fit.v0.z() / flight.gravity);
-        Eigen::Vector3d v;
-        flight_state(fit.p0, fit.v0, t, flight, at, v);
-        angle = 0;
-      }
-      const double row[] = {c.found ? 1.0 : 0.0, at.x(), at.y(), angle, t, fit.t0 + t, fit.rms,
-                            static_cast<double>(fit.inliers), static_cast<double>(table->rows())};
-      rows.write_row(row);
+      rows.write_row(tracked_outcome_row(fit, table->rows(), flight));
       out.flush();
       ++count;
     }

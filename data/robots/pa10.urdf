@@ -8,11 +8,11 @@
     W2 (roll); base to shoulder (S2 axis) 0.317 m, shoulder to elbow (E1 axis)
     0.45 m, elbow to wrist (W1 axis) 0.48 m, wrist to tool flange 0.07 m
     (the dimensions quoted for the PA-10 in the robotics literature and in
-    dmptk's DESIGN section 7). In the zero posture the arm points straight up;
+    dmptk's doc/design.md §7). In the zero posture the arm points straight up;
     positive pitch leans it towards +x.
   Barrett hand: the grasp point, where the ball sits, is 0.13 m past the
     flange (BH8 hand: palm about 0.08 m, ball held in the fingers' first
-    phalanges; DESIGN section 7 gives 0.12-0.15 m).
+    phalanges; doc/design.md §7 gives 0.12-0.15 m).
   Joint position limits: S1 +-177 deg, S2 +-91 deg, S3 +-174 deg,
     E1 +-137 deg, E2 +-255 deg, W1 +-165 deg, W2 +-255 deg, as commonly quoted
     from the PA-10 specification (we could not consult the catalogue itself).

@@ -2,9 +2,9 @@
 // Each is smooth, starts and ends at rest, and is made from closed forms:
 //   m(s) = 10 s^3 - 15 s^4 + 6 s^5   (minimum jerk, s = t / T)
 //   b(s) = 64 s^3 (1 - s)^3           (a bump with zero velocity and acceleration at both ends)
-#include "dmptk/io.hpp"
-#include "dmptk/rng.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/core/io.hpp"
+#include "dmptk/core/rng.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <cmath>
 #include <cstdio>

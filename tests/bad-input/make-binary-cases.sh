@@ -5,7 +5,7 @@
 #   make-binary-cases.sh DIR        write them under DIR instead
 #   make-binary-cases.sh --check    exit 1 if the committed cases differ from what this writes
 #
-# The binary table form (libcore/src/table_io.cpp, dmptk-table(5)):
+# The binary table form (libcore/src/core/table_io.cpp, dmptk-table(5)):
 #   magic   8 bytes 0x89 'D' 'M' 'P' 'T' 'K' 0x0D 0x0A
 #   version u32 LE = 1
 #   u32 metadata count, then per entry key and value, each u32 length + bytes

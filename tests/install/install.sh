@@ -2,7 +2,8 @@
 # make install into a temporary prefix, then as a user would: the tools run
 # from it (and find their shipped data there), its man pages open, and a
 # program outside the project builds and runs against the installed libdmptk
-# with CMake (find_package(dmptk)) and with pkg-config.
+# with CMake (find_package(dmptk)) and with pkg-config; the method library alone
+# links without the world's dependencies (urdfdom), and the world over it.
 # Usage: install.sh BUILD_DIR [EXTRA_CXXFLAGS]   (the flags of a sanitized build)
 set -eu
 build=$1 flags=${2:-}
@@ -26,14 +27,24 @@ check sh -c "cd / && env -u DMPTK_DATA_DIR '$p/usr/bin/throw-sim' --plan 2,0 -q 
 check test -f "$p/usr/share/dmptk/robots/pa10.urdf"
 check test -f "$p/usr/lib/pkgconfig/dmptk.pc"
 check test -f "$p/usr/lib/cmake/dmptk/dmptkConfig.cmake"
+# The method library knows neither the command line nor the world's URDF parser:
+# no getopt in libdmptk's symbols, no getopt or urdfdom in its headers or packages.
+check sh -c "! nm -DC '$p/usr/lib/libdmptk.so' | grep -i getopt"
+check sh -c "! grep -rlE 'getopt|urdfdom|urdf_parser|urdf_model' '$p/usr/include/dmptk' --exclude-dir=world"
+check sh -c "! grep -lE 'getopt|urdfdom' '$p/usr/lib/pkgconfig/dmptk.pc' '$p'/usr/lib/cmake/dmptk/*.cmake"
+check sh -c "! ldd '$p/usr/lib/libdmptk.so' | grep -E 'urdfdom|console_bridge'"
 # With CMake.
 check cmake -S "$src/tests/install/outside" -B "$p/cmake-build" -DCMAKE_PREFIX_PATH="$p/usr" -DCMAKE_CXX_FLAGS="$flags"
 check cmake --build "$p/cmake-build"
 check "$p/cmake-build/outside"
+check sh -c "! ldd '$p/cmake-build/outside' | grep -E 'urdfdom|dmptk_world'"
+check "$p/cmake-build/outside-world"
 # With pkg-config.
 # shellcheck disable=SC2046,SC2086
 check sh -c "c++ $flags '$src/tests/install/outside/main.cpp' -o '$p/pc-outside' \$(PKG_CONFIG_PATH='$p/usr/lib/pkgconfig' pkg-config --cflags --libs dmptk)"
 check "$p/pc-outside"
+check sh -c "c++ $flags '$src/tests/install/outside/world.cpp' -o '$p/pc-outside-world' \$(PKG_CONFIG_PATH='$p/usr/lib/pkgconfig' pkg-config --cflags --libs dmptk-world)"
+check "$p/pc-outside-world"
 # The .deb (CPack): Debian package dependencies, installable (apt-get's
 # simulation resolves them), and its tools run from its files.
 if command -v cpack > /dev/null && command -v dpkg-deb > /dev/null; then

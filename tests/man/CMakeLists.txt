@@ -1,4 +1,4 @@
-# Manual-page tests (DESIGN §9):
+# Manual-page tests (doc/design.md §9):
 #   man-lint               mandoc -Tlint -Wwarning is silent on every page under man/
 #   man-options-<tool>     every option of '<tool> --help' is in man/man1/<tool>.1
 #   man-selftest           the two checks above do fail on broken copies of a page

@@ -2,8 +2,8 @@
 // against a reference, the actual positions linearly interpolated at the
 // reference's times (both measured from their first sample), as a percentage of
 // the reference's range. Prints one line per DOF; exits 1 if any exceeds MAX_PERCENT.
-#include "dmptk/table_io.hpp"
-#include "dmptk/trajectory.hpp"
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/core/trajectory.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,19 @@
 include(GoogleTest)
+# The unit tests of the method library link libdmptk alone; those of the world
+# and of the tools' common code link what they test.
+set(world_tests ballistics_test camera_test cup_test kinematics_test throw_plan_test throwing_test tracking_test
+                fuzz_regressions_test)
 file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${unit_tests})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE dmptk GTest::gtest_main)
+  if(name STREQUAL cli_test)
+    target_link_libraries(${name} PRIVATE dmptk_cli_world GTest::gtest_main)
+  elseif(name IN_LIST world_tests)
+    target_link_libraries(${name} PRIVATE dmptk_world GTest::gtest_main)
+  else()
+    target_link_libraries(${name} PRIVATE dmptk GTest::gtest_main)
+  endif()
   target_compile_definitions(${name} PRIVATE DMPTK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "${DMPTK_TEST_ENV}")

@@ -1,4 +1,4 @@
-#include "dmptk/ballistics.hpp"
+#include "dmptk/world/ballistics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "dmptk/camera.hpp"
+#include "dmptk/world/camera.hpp"
 
 #include <gtest/gtest.h>
 

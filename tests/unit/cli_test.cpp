@@ -1,4 +1,5 @@
-#include "dmptk/cli.hpp"
+#include "common/cli.hpp"
+#include "dmptk/learn/target.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,18 @@ std::string usage_of(const std::function<void()>& f) {
   return "";
 }
 }  // namespace
+
+TEST(Cli, LibraryMessagesNameTheToolsOptions) {
+  try {
+    Target::from({{"x", 1}, {"x", 2}});
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "the target names column 'x' twice");  // the library's words
+    EXPECT_EQ(cli::shown(e.message()), "--target names column 'x' twice");  // the tool's
+  }
+  EXPECT_EQ(cli::shown("no " + parameter("env-timeout", "timeout") + " here"), "no --env-timeout here");
+  EXPECT_EQ(cli::shown("plain"), "plain");
+}
 
 TEST(Cli, NumbersAndRanges) {
   EXPECT_EQ(cli::parse_int("--basis", "25", 1, 100), 25);

@@ -1,8 +1,8 @@
 // CMA-ES against the figures of Hansen's tutorial and purecmaes.m: in 10
 // dimensions from x0 = 0.1..., sigma 0.3 (as purecmaes.m), Rosenbrock reaches
 // 1e-10 in about 6,000-7,000 evaluations and the sphere in well under 2,000.
-#include "dmptk/cmaes.hpp"
-#include "dmptk/error.hpp"
+#include "dmptk/learn/cmaes.hpp"
+#include "dmptk/core/error.hpp"
 
 #include "test_functions.hpp"
 

@@ -1,4 +1,4 @@
-#include "dmptk/cup.hpp"
+#include "dmptk/world/cup.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-#include "dmptk/database.hpp"
-#include "dmptk/error.hpp"
-#include "dmptk/example_cache.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/generalize/database.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/generalize/example_cache.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <gtest/gtest.h>
 

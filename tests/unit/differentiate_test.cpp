@@ -1,4 +1,4 @@
-#include "dmptk/differentiate.hpp"
+#include "dmptk/core/differentiate.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "dmptk/dmp.hpp"
-#include "dmptk/error.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/dmp/dmp.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/table_io.hpp"
 #include "test_tables.hpp"
 
 #include <gtest/gtest.h>

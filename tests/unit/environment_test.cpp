@@ -1,8 +1,8 @@
 // The learner's side of the roll-out protocol: a soak of 100,000 roll-outs
 // through one coprocess (memory and file descriptors must not grow), and
 // environments started and stopped many times (none left behind).
-#include "dmptk/environment.hpp"
-#include "dmptk/error.hpp"
+#include "dmptk/learn/environment.hpp"
+#include "dmptk/core/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-#include "dmptk/error.hpp"
-#include "dmptk/fit.hpp"
-#include "dmptk/rng.hpp"
-#include "dmptk/rollout.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/dmp/fit.hpp"
+#include "dmptk/core/rng.hpp"
+#include "dmptk/dmp/integrator.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // durations and sample grids every example's normal matrix is the same, so the
 // weights G(Z, q) gives are the kernel-weighted mean of the weights dmp-fit
 // gives each example alone (an independent route through fit_dmp).
-#include "dmptk/error.hpp"
-#include "dmptk/generalize.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/generalize/generalize.hpp"
 
 #include <gtest/gtest.h>
 

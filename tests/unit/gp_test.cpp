@@ -2,8 +2,8 @@
 // gradient, the posterior mean and likelihood by explicit inverses and
 // determinants (LU, not the Cholesky factor the code uses), and the noise of
 // a function with known noise.
-#include "dmptk/gp.hpp"
-#include "dmptk/rng.hpp"
+#include "dmptk/generalize/gp.hpp"
+#include "dmptk/core/rng.hpp"
 
 #include <gtest/gtest.h>
 

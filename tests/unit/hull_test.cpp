@@ -1,5 +1,5 @@
-#include "dmptk/hull.hpp"
-#include "dmptk/rng.hpp"
+#include "dmptk/generalize/hull.hpp"
+#include "dmptk/core/rng.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "dmptk/error.hpp"
-#include "dmptk/io.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/io.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <gtest/gtest.h>
 

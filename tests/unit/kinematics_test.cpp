@@ -1,5 +1,5 @@
-#include "dmptk/error.hpp"
-#include "dmptk/kinematics.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/world/kinematics.hpp"
 #include "test_arm.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // PoWER (eq. 13) and its importance sampler: the update by hand, the choice
 // of the best roll-outs, determinism, and convergence on the sphere and
 // Rosenbrock functions.
-#include "dmptk/error.hpp"
-#include "dmptk/power.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/learn/power.hpp"
 
 #include "test_functions.hpp"
 

@@ -1,4 +1,4 @@
-#include "dmptk/rng.hpp"
+#include "dmptk/core/rng.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "dmptk/fit.hpp"
-#include "dmptk/rollout.hpp"
+#include "dmptk/dmp/fit.hpp"
+#include "dmptk/dmp/integrator.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "dmptk/error.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/table_io.hpp"
 #include "test_tables.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // Helpers shared by the unit tests that read tables from strings.
 #pragma once
 
-#include "dmptk/error.hpp"
-#include "dmptk/table_io.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/table_io.hpp"
 
 #include <functional>
 #include <string>

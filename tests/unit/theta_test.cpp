@@ -1,6 +1,6 @@
 // The flat theta of stage 3: names, scales, get/set round trip and limits.
-#include "dmptk/error.hpp"
-#include "dmptk/theta.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/dmp/theta.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The shipped PA-10 model and the throw planner, checked against an
 // independent forward kinematics (elementary rotations composed here, from the
 // link lengths of the URDF's comment) and the closed-form parabola.
-#include "dmptk/error.hpp"
-#include "dmptk/throw_plan.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/world/throw_plan.hpp"
 
 #include <gtest/gtest.h>
 

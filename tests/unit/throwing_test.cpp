@@ -1,5 +1,5 @@
-#include "dmptk/error.hpp"
-#include "dmptk/throwing.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/world/throwing.hpp"
 #include "test_arm.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-#include "dmptk/error.hpp"
-#include "dmptk/rng.hpp"
-#include "dmptk/tracking.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/rng.hpp"
+#include "dmptk/world/tracking.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "dmptk/error.hpp"
-#include "dmptk/table_io.hpp"
-#include "dmptk/trajectory.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/core/trajectory.hpp"
 #include "test_tables.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // A program outside dmptk, built against an installed libdmptk: integrates a
 // DMP with zero shape weights (a critically damped reach, eqs. 1-3) and
 // checks that it ends at its goal.
-#include <dmptk/dmp.hpp>
-#include <dmptk/rollout.hpp>
+#include <dmptk/dmp/dmp.hpp>
+#include <dmptk/dmp/integrator.hpp>
 
 #include <cmath>
 #include <cstdio>

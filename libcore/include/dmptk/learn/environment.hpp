@@ -1,0 +1,93 @@
+// The roll-out protocol of doc/design.md §5, from the learner's side: the environment
+// command runs once as a coprocess (/bin/sh -c CMD); each roll-out sends one
+// trajectory table on its standard input and reads one outcome row from its
+// standard output (the header of metadata and column names comes before the
+// first row). Its standard error passes through to ours.
+#pragma once
+
+#include "dmptk/core/table.hpp"
+#include "dmptk/learn/evaluation.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dmptk {
+
+// The environment's answer read line by line: comment and blank lines, a
+// header of column names once, then rows of as many finite numbers. Apart
+// from the pipe, so that tests and the fuzzer can drive it.
+class OutcomeParser {
+ public:
+  // One line without its newline; true when it completed a row (see row()).
+  // Throws Error (no location) when the line cannot be part of an outcome table.
+  bool line(std::string_view text);
+  const std::vector<std::string>& columns() const { return columns_; }
+  const Eigen::VectorXd& row() const { return row_; }
+
+ private:
+  std::vector<std::string> columns_;
+  Eigen::VectorXd row_;
+};
+
+class Environment {
+ public:
+  // timeout: seconds to wait for each answer (the header included).
+  Environment(std::string command, double timeout);
+  ~Environment();
+  Environment(const Environment&) = delete;
+  Environment& operator=(const Environment&) = delete;
+
+  // One roll-out. Throws Error naming the environment when it exits, does not
+  // answer within the timeout, or answers with something that is not an
+  // outcome row (then the environment is stopped).
+  // `number`: the roll-out's number in the run, for messages (default: this process's count + 1).
+  Eigen::VectorXd roll_out(const Table& trajectory, long number = 0);
+  // The outcome's column names (after the first roll-out).
+  const std::vector<std::string>& columns() const { return parser_.columns(); }
+  long rollouts() const { return count_; }
+
+ private:
+  std::string next_line();  // one line of the environment's output, or throws
+  // `what` is shown with its control bytes replaced; `note` (ours) as it is.
+  [[noreturn]] void fail(const std::string& what, const std::string& note = "");
+  std::string ended(const std::string& otherwise);  // why its output or input closed
+  void stop();
+  std::string command_;
+  double timeout_;
+  int pid_ = -1, to_ = -1, from_ = -1;
+  std::string buffer_;
+  OutcomeParser parser_;
+  long count_ = 0, number_ = 1;
+};
+
+// The environment as a learner's evaluation: the command started at the first
+// roll-out and kept running. When it fails during a roll-out (exits, is
+// killed, hangs past the timeout, answers garbage), it is started again and
+// the roll-out repeated, up to `restarts` times in a row; then the failure is
+// the error. `warn` is told of each restart.
+class EnvironmentEvaluation final : public Evaluation {
+ public:
+  struct Options {
+    std::string command;
+    double timeout = 60;  // s, for each answer
+    int restarts = 0;
+    std::function<void(const std::string&)> warn;
+  };
+  explicit EnvironmentEvaluation(Options options);
+  Eigen::VectorXd evaluate(const Movement& movement) override;
+  // Those of the environment running now (after the first roll-out).
+  const std::vector<std::string>& outcome_columns() const override;
+  std::string name() const override { return "environment '" + options_.command + "'"; }
+
+ private:
+  Options options_;
+  std::unique_ptr<Environment> environment_;
+  std::vector<std::string> none_;
+};
+
+}  // namespace dmptk

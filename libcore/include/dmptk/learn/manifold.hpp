@@ -1,0 +1,50 @@
+// Stage 2 (section III): learning on the manifold of the examples, a search
+// over the query q of the generalization G(Z, q) (eq. 6).
+//   fd:     eqs. (10)-(12): I = dim(q) axis perturbations dq_i, central
+//           differences of the reward, gradient dQ^+ dJ (pseudo-inverse),
+//           then a step of length alpha_m along it (see manifold.cpp).
+//   const:  eq. (14): q_{m+1} = q_m + alpha e_m, e_m = target - outcome, when
+//           the query and the target name the same quantities (throwing).
+//   secant: ours: q_{m+1} = q_m + J^+ (target - outcome) with J, the Jacobian
+//           of the outcome with respect to q, updated by Broyden's rule from
+//           the roll-outs made; J_0 = I when query and target coincide, else
+//           one finite-difference roll-out per query dimension.
+// Every q stays in the convex hull of the example queries (projected onto it).
+#pragma once
+
+#include "dmptk/generalize/generalize.hpp"
+#include "dmptk/learn/search.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace dmptk {
+
+enum class ManifoldMethod { fd, const_rate, secant };
+
+const char* to_string(ManifoldMethod method);
+
+struct ManifoldOptions {
+  ManifoldMethod method = ManifoldMethod::secant;
+  double rate = 1.0;            // alpha of eq. (14); the fd step's damping
+  double perturbation = 0.02;   // fd and the secant's start: dq_i as a fraction of the query range
+};
+
+struct ManifoldResult {
+  Eigen::VectorXd query;  // the best roll-out's
+  Dmp dmp;                // its movement
+  double error = 0;
+  long rollouts = 0;      // in this search (replayed ones included)
+  long updates = 0;       // parameter updates
+  bool reached = false;
+};
+
+// `names`: the query's parameter names (the database's); `initial`: the start.
+// The roll-outs go through `search` (its goal, budget and log); its parameters are q.
+ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::MatrixXd& example_queries,
+                                 const std::vector<std::string>& names, const Eigen::VectorXd& initial,
+                                 Search& search, const ManifoldOptions& options);
+
+}  // namespace dmptk

@@ -1,0 +1,59 @@
+// The log of a learning run (doc/design.md §5): a table (kind=rollout-log) of
+// one row per roll-out, `rollout`, the parameters (p.<name>), the outcome's
+// columns, `error`, `reward`, appended and fsynced as each roll-out completes,
+// so that a run that is killed loses nothing; resumed, it answers the run's
+// first roll-outs again instead of the environment.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dmptk {
+
+class RolloutLog {
+ public:
+  using Metadata = std::vector<std::pair<std::string, std::string>>;
+  // No log: nothing is written or replayed.
+  RolloutLog() = default;
+  // A new log at `path`: refused now if the file exists; created with the
+  // first roll-out (a run that fails before any leaves no empty log).
+  static RolloutLog create(std::string path, std::vector<std::string> parameter_names, Metadata metadata);
+  // Continues the log at `path`: its rows are replayed, then new ones
+  // appended. A last line cut short by a kill is dropped (and cut off the
+  // file); a header of other parameters is an error.
+  static RolloutLog resume(std::string path, std::vector<std::string> parameter_names, Metadata metadata);
+  RolloutLog(RolloutLog&& other) noexcept;
+  RolloutLog& operator=(RolloutLog&& other) noexcept;
+  RolloutLog(const RolloutLog&) = delete;
+  RolloutLog& operator=(const RolloutLog&) = delete;
+  ~RolloutLog();
+
+  bool enabled() const { return !path_.empty(); }
+  const std::string& path() const { return path_; }
+  // A resumed log's outcome columns (empty when it had no header).
+  const std::vector<std::string>& outcome_columns() const { return outcome_columns_; }
+  // A data error at `where` when an outcome column has a name of the log's own columns.
+  void check_columns(const std::vector<std::string>& outcome_columns, const std::string& where) const;
+  // The next logged roll-out's outcome, if any is left to replay; a data error
+  // when it was made with other parameters (the log of another run).
+  std::optional<Eigen::VectorXd> replay(const Eigen::VectorXd& parameters);
+  // Appends roll-out `number` (the header first) and syncs it.
+  void append(long number, const Eigen::VectorXd& parameters, const std::vector<std::string>& outcome_columns,
+              const Eigen::VectorXd& outcome, double error, double reward);
+
+ private:
+  void write_header(const std::vector<std::string>& outcome_columns);
+  std::string path_;
+  std::vector<std::string> parameter_names_, outcome_columns_;
+  Metadata metadata_;
+  std::vector<Eigen::VectorXd> logged_;  // rows to replay
+  std::size_t replayed_ = 0;
+  int fd_ = -1;
+  bool header_written_ = false;
+};
+
+}  // namespace dmptk

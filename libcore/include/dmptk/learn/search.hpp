@@ -1,0 +1,85 @@
+// The loop every learner shares (stage 2 and stage 3): a roll-out of a
+// movement is answered from the log when resuming, else by the evaluation;
+// it is logged, scored against the target, checked against the goal, and the
+// best kept; the run is done when the goal is reached or the budget spent.
+// The learners (manifold.hpp, policy_search.hpp) only choose what to roll out.
+#pragma once
+
+#include "dmptk/dmp/dmp.hpp"
+#include "dmptk/dmp/integrator.hpp"
+#include "dmptk/learn/evaluation.hpp"
+#include "dmptk/learn/goal.hpp"
+#include "dmptk/learn/rollout_log.hpp"
+#include "dmptk/learn/target.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dmptk {
+
+// Whether a roll-out becomes a search's result: the first that reaches the
+// goal, else one of smaller error than the result so far (the first of equal ones).
+inline bool becomes_result(bool reached, double error, bool result_reached, double result_error) {
+  return reached || (!result_reached && error < result_error);
+}
+
+// The trajectory a roll-out of `dmp` sends: integrated at `dt`, or, when dt <=
+// 0, at the DMP's sample_dt metadata (0.002 s without it).
+Table movement_table(Integrator& integrator, const Dmp& dmp, double dt);
+
+class Search {
+ public:
+  struct Options {
+    long max_rollouts = 100;             // the budget
+    double dt = -1;                      // roll-out sample interval; <= 0: the DMP's sample_dt
+    std::vector<std::string> required;   // outcome columns that must exist, besides the target's
+    // Told of each roll-out: "roll-out N[ (from the log)] (what): error E, best B[, reached]".
+    std::function<void(const std::string&)> progress;
+  };
+  struct Trial {
+    Eigen::VectorXd outcome;
+    double error = 0, reward = 0;
+    bool replayed = false, reached = false;
+  };
+  struct Best {
+    Eigen::VectorXd parameters;
+    Dmp dmp;
+    double error;
+    bool reached = false;
+  };
+  // `parameter_names` name the learner's parameters (query or theta), as the log does.
+  Search(Evaluation& evaluation, Target target, Goal goal, std::vector<std::string> parameter_names,
+         RolloutLog log, Options options);
+
+  // One roll-out of `dmp`, whose parameters are `parameters`; `what` labels it in progress.
+  Trial roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp, std::string_view what);
+  // The goal is reached or the budget spent.
+  bool done() const { return done_; }
+  long rollouts() const { return rollouts_; }
+  long max_rollouts() const { return options_.max_rollouts; }
+  const Best& best() const { return best_; }
+  const Target& target() const { return target_; }
+  const std::vector<std::string>& outcome_columns() const { return outcome_columns_; }
+  // The outcome's values in the target's columns (after the first roll-out).
+  Eigen::VectorXd targeted(const Eigen::VectorXd& outcome) const;
+
+ private:
+  void bind(std::vector<std::string> columns, const std::string& where);
+  Evaluation& evaluation_;
+  Target target_;
+  Goal goal_;
+  std::vector<std::string> parameter_names_, outcome_columns_;
+  std::vector<int> bound_;
+  RolloutLog log_;
+  Options options_;
+  Integrator integrator_;
+  Best best_;
+  long rollouts_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace dmptk

@@ -1,0 +1,390 @@
+// The Ceres-heavy translation unit of the DMP fit.
+#include "dmptk/dmp/fit.hpp"
+
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/io.hpp"
+#include "dmptk/dmp/integrator.hpp"
+#include "quiet_ceres.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace dmptk {
+
+const char* to_string(FitMethod method) {
+  switch (method) {
+    case FitMethod::lwr: return "lwr";
+    case FitMethod::ls: return "ls";
+    case FitMethod::ceres: return "ceres";
+  }
+  return "?";
+}
+
+const char* to_string(RobustLoss loss) {
+  switch (loss) {
+    case RobustLoss::none: return "none";
+    case RobustLoss::huber: return "huber";
+    case RobustLoss::cauchy: return "cauchy";
+  }
+  return "?";
+}
+
+namespace {
+
+// Residual of one sample in trajectory space: s_j . p - y_j, linear in p = [y0, g, v].
+class SampleResidual final : public ceres::CostFunction {
+ public:
+  SampleResidual(const double* sensitivity, int size, double target) : s_(sensitivity), target_(target) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(size);
+  }
+  bool Evaluate(double const* const* p, double* residual, double** jacobian) const override {
+    const int size = parameter_block_sizes()[0];
+    double r = -target_;
+    for (int i = 0; i < size; ++i) r += s_[i] * p[0][i];
+    residual[0] = r;
+    if (jacobian && jacobian[0])
+      for (int i = 0; i < size; ++i) jacobian[0][i] = s_[i];
+    return true;
+  }
+
+ private:
+  const double* s_;
+  double target_;
+};
+
+// sqrt(lambda) v: the ridge on the forcing weights (not on y0 and g).
+class RidgeResidual final : public ceres::CostFunction {
+ public:
+  RidgeResidual(int size, double root_lambda) : size_(size), root_lambda_(root_lambda) {
+    set_num_residuals(size - 2);
+    mutable_parameter_block_sizes()->push_back(size);
+  }
+  bool Evaluate(double const* const* p, double* residual, double** jacobian) const override {
+    for (int i = 2; i < size_; ++i) residual[i - 2] = root_lambda_ * p[0][i];
+    if (jacobian && jacobian[0]) {
+      std::fill(jacobian[0], jacobian[0] + (size_ - 2) * size_, 0.0);
+      for (int i = 2; i < size_; ++i) jacobian[0][(i - 2) * size_ + i] = root_lambda_;
+    }
+    return true;
+  }
+
+ private:
+  int size_;
+  double root_lambda_;
+};
+
+double median(Eigen::VectorXd v) {
+  std::sort(v.data(), v.data() + v.size());
+  const Eigen::Index n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Columns: response of y(t_j) to y0, to g and to each v_k = amplitude * w_k, all
+// through the same discrete integrator that dmp-run uses (so the fit is exact for it).
+Eigen::MatrixXd sensitivities(const Trajectory& demo, const DmpConstants& constants, int basis, double tau) {
+  Dmp unit;
+  unit.constants = constants;
+  unit.constants.forcing_scale = ForcingScale::none;
+  unit.tau = tau;
+  const int size = basis + 2;
+  unit.dofs.resize(static_cast<std::size_t>(size), "p");
+  unit.y0 = Eigen::VectorXd::Zero(size);
+  unit.g = Eigen::VectorXd::Zero(size);
+  unit.w = Eigen::MatrixXd::Zero(basis, size);
+  unit.y0[0] = 1;
+  unit.g[1] = 1;
+  for (int k = 0; k < basis; ++k) unit.w(k, k + 2) = 1;
+  Integrator integrator;
+  Eigen::MatrixXd s;
+  integrator.positions_at(unit, demo.t, s);
+  return s;
+}
+
+// Samples from `measured` on are the rest tail, where the target is the goal itself: y(t) - g = 0.
+void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const FitOptions& options, Dmp& dmp,
+                          const Eigen::VectorXd& amplitude) {
+  detail::quiet_ceres();
+  const int n = dmp.basis_size();
+  const int size = n + 2;
+  Eigen::MatrixXd s = sensitivities(demo, dmp.constants, n, dmp.tau);
+  s.col(1).tail(demo.samples() - measured).array() -= 1.0;
+  // Row-major copy so that each residual sees its contiguous row.
+  const RowMatrix rows = s;
+  const double lambda = options.ridge * s.rightCols(n).squaredNorm() / n;  // trace of S^T S
+  for (int d = 0; d < dmp.dof_count(); ++d) {
+    Eigen::VectorXd p(size);
+    p[0] = dmp.y0[d];
+    p[1] = dmp.g[d];
+    p.tail(n) = dmp.w.col(d) * amplitude[d];
+    Eigen::VectorXd target = demo.y.col(d);
+    target.tail(demo.samples() - measured).setZero();
+    const Eigen::VectorXd residual = s * p - target;
+    double scale = options.loss_scale;
+    if (scale < 0) {
+      const double sigma = 1.4826 * median((residual.array() - median(residual)).abs().matrix());
+      const double range = demo.y.col(d).head(measured).maxCoeff() - demo.y.col(d).head(measured).minCoeff();
+      scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) * std::max(sigma, 1e-9 * range + 1e-12);
+    }
+    std::unique_ptr<ceres::LossFunction> loss;
+    if (options.loss == RobustLoss::huber) loss = std::make_unique<ceres::HuberLoss>(scale);
+    if (options.loss == RobustLoss::cauchy) loss = std::make_unique<ceres::CauchyLoss>(scale);
+    ceres::Problem::Options problem_options;
+    problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(problem_options);
+    for (Eigen::Index j = 0; j < rows.rows(); ++j)
+      problem.AddResidualBlock(new SampleResidual(rows.row(j).data(), size, target[j]), loss.get(), p.data());
+    if (lambda > 0) problem.AddResidualBlock(new RidgeResidual(size, std::sqrt(lambda)), nullptr, p.data());
+    // Without a rest tail nothing separates g from the last weights: keep g at the last sample.
+    if (measured == demo.samples()) problem.SetManifold(p.data(), new ceres::SubsetManifold(size, {1}));
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.max_num_iterations = options.max_iterations;
+    solver.function_tolerance = 1e-12;
+    solver.parameter_tolerance = 1e-12;
+    solver.gradient_tolerance = 1e-14;
+    solver.logging_type = ceres::SILENT;
+    solver.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+    if (!summary.IsSolutionUsable() || !p.allFinite())
+      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] + "' failed: " + summary.message);
+    dmp.y0[d] = p[0];
+    dmp.g[d] = p[1];
+    // The fit is linear in v = amplitude * w; with amplitude scaling, w follows the refined g - y0.
+    const double divisor = dmp.constants.forcing_scale == ForcingScale::amplitude ? p[1] - p[0] : amplitude[d];
+    if (divisor == 0)
+      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] + "' moved g onto y0; use " +
+                     parameter("forcing-scale", "the forcing scale") + " none");
+    dmp.w.col(d) = p.tail(n) / divisor;
+  }
+}
+
+// Metadata that must not become a theta column: the dmp table's own keys and names.
+bool reserved_parameter(const std::string& key) {
+  if (is_dmp_constant_key(key)) return true;
+  for (const char* r : {"fit", "sample_dt", "tau", "t"})
+    if (key == r) return true;
+  return key.starts_with("y0.") || key.starts_with("g.") || (key.size() > 1 && key[0] == 'w' && std::isdigit(static_cast<unsigned char>(key[1])));
+}
+
+// Normal equations of eq. (4)'s columns phi_k(x) x over every phase in
+// `phase` (the first `measured` rows have targets, the rest target 0): returns
+// A (lower triangle) and adds the right-hand sides to rhs. Accumulated over
+// blocks of rows, so memory stays small whatever the length of the demonstration.
+Eigen::MatrixXd ls_normal_matrix(const Basis& basis, const Eigen::VectorXd& phase, Eigen::Index measured_rows,
+                                 const Eigen::MatrixXd& targets, Eigen::MatrixXd& rhs) {
+  const int n = basis.size();
+  const Eigen::Index rows = phase.size();
+  constexpr Eigen::Index block = 256;
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n), rows_basis, dphi;
+  Eigen::VectorXd x_block, sum, dsum;
+  for (Eigen::Index start = 0; start < rows; start += block) {
+    const Eigen::Index len = std::min(block, rows - start),
+                       measured = std::clamp<Eigen::Index>(measured_rows - start, 0, len);
+    x_block = phase.segment(start, len);
+    basis.normalised(x_block, rows_basis, dphi, sum, dsum);
+    rows_basis.array().colwise() *= x_block.array();
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(rows_basis.transpose());
+    if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
+  }
+  return normal;
+}
+
+// The phases of a demonstration's samples followed by those of its rest tail.
+Eigen::VectorXd phases_with_tail(const Eigen::VectorXd& x, double alpha_x, Eigen::Index tail) {
+  const Eigen::Index samples = x.size();
+  Eigen::VectorXd all(samples + tail);
+  all.head(samples) = x;
+  for (Eigen::Index k = 1; k <= tail; ++k)
+    all[samples + k - 1] = std::exp(-alpha_x * (1.0 + static_cast<double>(k) / static_cast<double>(samples - 1)));
+  return all;
+}
+
+Eigen::Index tail_samples(double rest_tail, Eigen::Index samples) {
+  return static_cast<Eigen::Index>(std::floor(rest_tail * static_cast<double>(samples - 1) + 1e-9));
+}
+
+}  // namespace
+
+Eigen::MatrixXd solve_ridge(Eigen::MatrixXd& normal, const Eigen::MatrixXd& rhs, double ridge) {
+  const double lambda = ridge * normal.trace() / static_cast<double>(normal.rows());
+  normal.diagonal().array() += lambda;
+  return normal.selfadjointView<Eigen::Lower>().ldlt().solve(rhs);
+}
+
+NormalEquations ls_normal_equations(const Trajectory& demo, const FitOptions& options) {
+  const Eigen::Index samples = demo.samples();
+  if (samples < 2) throw_data("", "a demonstration needs at least two samples");
+  if (options.basis > samples)
+    throw_data("", std::to_string(options.basis) + " basis functions need at least as many samples; the demonstration has " +
+                       std::to_string(samples));
+  const double tau = demo.t[samples - 1] - demo.t[0];
+  if (!(std::isfinite(tau) && tau > 0)) throw_data("", "the demonstration's duration is not a finite positive number of seconds");
+  const Eigen::VectorXd y0 = demo.y.row(0).transpose(), g = demo.y.row(samples - 1).transpose();
+  Eigen::MatrixXd velocity, acceleration;
+  if (demo.yd.size() == 0 || demo.ydd.size() == 0)
+    differentiate(demo.t, demo.y, options.differentiator, velocity, acceleration);
+  Eigen::VectorXd x;
+  Eigen::MatrixXd targets;
+  forcing_targets(demo.t, demo.y, demo.yd.size() ? demo.yd : velocity, demo.ydd.size() ? demo.ydd : acceleration,
+                  options.constants, tau, g, x, targets);
+  if (options.constants.forcing_scale == ForcingScale::amplitude)
+    for (Eigen::Index d = 0; d < targets.cols(); ++d) {
+      if (g[d] == y0[d])
+        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" + demo.dofs[static_cast<std::size_t>(d)] +
+                           "' ends where it starts");
+      targets.col(d) /= g[d] - y0[d];
+    }
+  const Basis basis(options.basis, options.constants);
+  NormalEquations ne;
+  ne.rhs = Eigen::MatrixXd::Zero(options.basis, demo.dof_count());
+  ne.normal = ls_normal_matrix(basis, phases_with_tail(x, options.constants.alpha_x, tail_samples(options.rest_tail, samples)),
+                               samples, targets, ne.rhs);
+  ne.normal.triangularView<Eigen::StrictlyUpper>() = ne.normal.transpose();
+  return ne;
+}
+
+void forcing_targets(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& yd,
+                     const Eigen::MatrixXd& ydd, const DmpConstants& c, double tau, const Eigen::VectorXd& g,
+                     Eigen::VectorXd& x, Eigen::MatrixXd& targets) {
+  x = (-(c.alpha_x / tau) * (t.array() - t[0])).exp();
+  targets.resize(y.rows(), y.cols());
+  // Equation (1) with z = tau y' solved for f.
+  for (Eigen::Index d = 0; d < y.cols(); ++d)
+    targets.col(d).array() = tau * tau * ydd.col(d).array() -
+                             c.alpha_z * (c.beta_z * (g[d] - y.col(d).array()) - tau * yd.col(d).array());
+}
+
+Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator, double tail) {
+  Trajectory out = demo;
+  if (out.yd.size() == 0 || out.ydd.size() == 0) {
+    Eigen::MatrixXd vel, acc;
+    differentiate(demo.t, demo.y, differentiator, vel, acc);
+    if (out.yd.size() == 0) out.yd = vel;
+    if (out.ydd.size() == 0) out.ydd = acc;
+  }
+  const Eigen::Index n = demo.samples();
+  const double duration = demo.t[n - 1] - demo.t[0];
+  const double dt = duration / static_cast<double>(n - 1);
+  const auto extra = static_cast<Eigen::Index>(std::floor(tail * duration / dt + 1e-9));
+  if (extra <= 0) return out;
+  const auto grow = [&](Eigen::MatrixXd& m, const Eigen::RowVectorXd& rest) {
+    m.conservativeResize(n + extra, Eigen::NoChange);
+    m.bottomRows(extra).rowwise() = rest;
+  };
+  out.t.conservativeResize(n + extra);
+  for (Eigen::Index i = n; i < n + extra; ++i) out.t[i] = demo.t[n - 1] + static_cast<double>(i - n + 1) * dt;
+  const Eigen::RowVectorXd zero = Eigen::RowVectorXd::Zero(demo.y.cols());
+  grow(out.y, demo.y.row(n - 1));
+  grow(out.yd, zero);
+  grow(out.ydd, zero);
+  return out;
+}
+
+Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
+  if (std::string why = constants_problem(options.constants, options.basis); !why.empty()) throw_usage(why);
+  const Eigen::Index samples = demo.samples();
+  if (samples < 2) throw_data("", "a demonstration needs at least two samples");
+  if (options.basis > samples)
+    throw_data("", std::to_string(options.basis) + " basis functions need at least as many samples; the demonstration has " +
+                       std::to_string(samples));
+  Dmp dmp;
+  dmp.constants = options.constants;
+  dmp.dofs = demo.dofs;
+  dmp.tau = demo.t[samples - 1] - demo.t[0];
+  if (!(std::isfinite(dmp.tau) && dmp.tau > 0 && std::isfinite(dmp.tau / static_cast<double>(samples - 1))))
+    throw_data("", "the demonstration's duration is not a finite positive number of seconds");
+  dmp.y0 = demo.y.row(0).transpose();
+  dmp.g = demo.y.row(samples - 1).transpose();
+  const int n = options.basis;
+  const int dofs = demo.dof_count();
+
+  Eigen::VectorXd amplitude = Eigen::VectorXd::Ones(dofs);
+  if (options.constants.forcing_scale == ForcingScale::amplitude) {
+    amplitude = dmp.g - dmp.y0;
+    for (int d = 0; d < dofs; ++d)
+      if (amplitude[d] == 0)
+        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" + demo.dofs[static_cast<std::size_t>(d)] +
+                           "' ends where it starts");
+  }
+
+  if (!(options.rest_tail >= 0 && options.rest_tail <= 10)) throw_usage("the rest tail must be from 0 to 10 (times tau)");
+  Eigen::MatrixXd velocity, acceleration;
+  if (demo.yd.size() == 0 || demo.ydd.size() == 0)
+    differentiate(demo.t, demo.y, options.differentiator, velocity, acceleration);
+  const Eigen::MatrixXd& yd = demo.yd.size() ? demo.yd : velocity;
+  const Eigen::MatrixXd& ydd = demo.ydd.size() ? demo.ydd : acceleration;
+  Eigen::VectorXd x;
+  Eigen::MatrixXd targets;
+  forcing_targets(demo.t, demo.y, yd, ydd, options.constants, dmp.tau, dmp.g, x, targets);
+  // The rest tail's samples (at the mean interval after tau) have target 0: they
+  // only add to the normal equations, so they are not built as data.
+  const Eigen::Index tail = tail_samples(options.rest_tail, samples);
+  const Eigen::Index rows = samples + tail;
+  const Eigen::VectorXd phase_all = phases_with_tail(x, options.constants.alpha_x, tail);
+  const Basis basis(n, options.constants);
+  Eigen::MatrixXd v(n, dofs);  // amplitude * w
+  // Both regressions accumulate their normal equations over blocks of rows, so that
+  // memory stays small whatever the length of the demonstration.
+  constexpr Eigen::Index block = 256;
+  Eigen::MatrixXd rows_basis, dphi, rhs = Eigen::MatrixXd::Zero(n, dofs);
+  Eigen::VectorXd x_block, sum, dsum;
+  if (options.method == FitMethod::lwr) {
+    // w_k = sum_j Psi_k(x_j) x_j f_j / sum_j Psi_k(x_j) x_j^2
+    targets.array().colwise() *= x.array();
+    Eigen::VectorXd denominator = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index start = 0; start < rows; start += block) {
+      const Eigen::Index len = std::min(block, rows - start), measured = std::clamp<Eigen::Index>(samples - start, 0, len);
+      x_block = phase_all.segment(start, len);
+      basis.activations(x_block, rows_basis);
+      denominator.noalias() += rows_basis.transpose() * x_block.array().square().matrix();
+      if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
+    }
+    for (int k = 0; k < n; ++k) {
+      if (!(denominator[k] > 0))
+        throw_data("", "basis function " + std::to_string(k + 1) + " covers no sample; use fewer basis functions");
+      v.row(k) = rhs.row(k) / denominator[k];
+    }
+  } else {
+    const Eigen::MatrixXd normal = ls_normal_matrix(basis, phase_all, samples, targets, rhs);
+    Eigen::MatrixXd regularised = normal;
+    v = solve_ridge(regularised, rhs, options.ridge);
+  }
+  dmp.w = v * amplitude.cwiseInverse().asDiagonal();
+  if (!dmp.w.allFinite()) throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");
+  if (options.method == FitMethod::ceres) {
+    Trajectory differentiated = demo;  // with the derivatives above, so they are not computed again
+    differentiated.yd = yd;
+    differentiated.ydd = ydd;
+    fit_trajectory_space(with_rest_tail(differentiated, options.differentiator, options.rest_tail), samples, options,
+                         dmp, amplitude);
+  }
+
+  for (const auto& [key, value] : demo.metadata) {
+    if (reserved_parameter(key)) continue;
+    if (auto number = parse_number(value)) dmp.parameters.emplace_back(key, *number);
+  }
+  dmp.extra_metadata.emplace_back("fit", to_string(options.method));
+  dmp.extra_metadata.emplace_back("sample_dt", format_number(dmp.tau / static_cast<double>(samples - 1)));
+  return dmp;
+}
+
+FitReport reproduction_error(const Dmp& dmp, const Trajectory& demo) {
+  Integrator integrator;
+  Eigen::MatrixXd y;
+  integrator.positions_at(dmp, demo.t, y);
+  FitReport report;
+  const Eigen::MatrixXd error = y - demo.y;
+  report.range = demo.y.colwise().maxCoeff() - demo.y.colwise().minCoeff();
+  report.rms = (error.array().square().colwise().sum() / static_cast<double>(demo.samples())).sqrt().transpose();
+  report.max_abs = error.array().abs().colwise().maxCoeff().transpose();
+  return report;
+}
+
+}  // namespace dmptk

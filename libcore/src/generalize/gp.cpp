@@ -1,0 +1,203 @@
+// The Ceres translation unit of the Gaussian process.
+#include "dmptk/generalize/gp.hpp"
+
+#include "dmptk/core/error.hpp"
+
+#include "quiet_ceres.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+namespace dmptk {
+
+namespace {
+
+Eigen::MatrixXd kernel_matrix(const Eigen::MatrixXd& x, const GpHyperparameters& h) {
+  const Eigen::Index m = x.rows();
+  Eigen::MatrixXd k(m, m);
+  for (Eigen::Index a = 0; a < m; ++a)
+    for (Eigen::Index b = 0; b <= a; ++b) {
+      const double r2 = ((x.row(a) - x.row(b)).transpose().array() / h.length.array()).square().sum();
+      k(a, b) = k(b, a) = h.signal_variance * std::exp(-0.5 * r2);
+    }
+  return k;
+}
+
+GpHyperparameters from_logs(const double* p, Eigen::Index dims) {
+  GpHyperparameters h;
+  h.length.resize(dims);
+  for (Eigen::Index i = 0; i < dims; ++i) h.length[i] = std::exp(p[i]);
+  h.signal_variance = std::exp(p[dims]);
+  h.noise_variance = std::exp(p[dims + 1]);
+  return h;
+}
+
+// Negative log posterior (or likelihood) of the log-hyperparameters, for Ceres.
+class NegativeLogPosterior final : public ceres::FirstOrderFunction {
+ public:
+  NegativeLogPosterior(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const GpOptions& o,
+                       const Eigen::VectorXd& prior_centre)
+      : x_(x), y_(y), o_(o), centre_(prior_centre) {}
+  int NumParameters() const override { return static_cast<int>(centre_.size()); }
+  bool Evaluate(const double* p, double* cost, double* gradient) const override {
+    for (int i = 0; i < NumParameters(); ++i)
+      if (!(std::abs(p[i]) < 25)) return false;  // beyond e^25 of any sensible scale: reject the step
+    Eigen::VectorXd g;
+    const double ll =
+        GaussianProcess::log_marginal_likelihood(x_, y_, from_logs(p, x_.cols()), o_.jitter, gradient ? &g : nullptr);
+    if (!std::isfinite(ll)) return false;
+    // Per example, so that the first line-search step is of sensible size.
+    const double m = static_cast<double>(y_.size());
+    *cost = -ll / m;
+    if (gradient) for (int i = 0; i < NumParameters(); ++i) gradient[i] = -g[i] / m;
+    if (o_.prior) {
+      const double w2 = o_.prior_width * o_.prior_width;
+      for (int i = 0; i < NumParameters(); ++i) {
+        const double d = p[i] - centre_[i];
+        *cost += 0.5 * d * d / w2 / m;
+        if (gradient) gradient[i] += d / w2 / m;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const Eigen::MatrixXd& x_;
+  const Eigen::VectorXd& y_;
+  const GpOptions& o_;
+  Eigen::VectorXd centre_;
+};
+
+}  // namespace
+
+double GaussianProcess::log_marginal_likelihood(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                                                const GpHyperparameters& h, double jitter, Eigen::VectorXd* gradient) {
+  const Eigen::Index m = x.rows(), dims = x.cols();
+  const Eigen::MatrixXd kf = kernel_matrix(x, h);
+  Eigen::MatrixXd k = kf;
+  k.diagonal().array() += h.noise_variance + jitter * h.signal_variance;
+  const Eigen::LLT<Eigen::MatrixXd> llt(k);
+  if (llt.info() != Eigen::Success) return -INFINITY;
+  const Eigen::VectorXd alpha = llt.solve(y);
+  const Eigen::MatrixXd l = llt.matrixL();
+  // Eq. (2.30): -1/2 y^T K^-1 y - 1/2 log|K| - m/2 log 2 pi.
+  const double ll = -0.5 * y.dot(alpha) - l.diagonal().array().log().sum() - 0.5 * static_cast<double>(m) * std::log(2 * M_PI);
+  if (gradient) {
+    // Eq. (5.9): d/dtheta = 1/2 tr((alpha alpha^T - K^-1) dK/dtheta).
+    const Eigen::MatrixXd inner = alpha * alpha.transpose() - llt.solve(Eigen::MatrixXd::Identity(m, m));
+    gradient->resize(dims + 2);
+    for (Eigen::Index i = 0; i < dims; ++i) {
+      Eigen::MatrixXd dk(m, m);
+      for (Eigen::Index a = 0; a < m; ++a)
+        for (Eigen::Index b = 0; b < m; ++b) {
+          const double d = (x(a, i) - x(b, i)) / h.length[i];
+          dk(a, b) = kf(a, b) * d * d;  // d k / d log l_i
+        }
+      (*gradient)[i] = 0.5 * (inner.cwiseProduct(dk)).sum();
+    }
+    Eigen::MatrixXd dsignal = kf;  // d K / d log s_f^2 (the jitter follows the signal variance)
+    dsignal.diagonal().array() += jitter * h.signal_variance;
+    (*gradient)[dims] = 0.5 * (inner.cwiseProduct(dsignal)).sum();
+    (*gradient)[dims + 1] = 0.5 * h.noise_variance * inner.trace();
+  }
+  return ll;
+}
+
+GaussianProcess::GaussianProcess(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const GpOptions& options,
+                                 const GpHyperparameters* start)
+    : x_(x), options_(options) {
+  const Eigen::Index m = x.rows(), dims = x.cols();
+  if (m < 1 || y.size() != m) throw_data("", "internal: a GP needs one target per example");
+  offset_ = y.mean();
+  const double var = m > 1 ? (y.array() - offset_).square().sum() / static_cast<double>(m - 1) : 0;
+  scale_ = std::sqrt(var);
+  constant_ = !(scale_ > 1e-12 * std::max(1.0, std::abs(offset_)));
+  if (constant_) scale_ = 1;
+  y_ = (y.array() - offset_) / scale_;
+  if (start) {
+    hyper_ = *start;
+  } else {
+    hyper_.length.resize(dims);
+    for (Eigen::Index i = 0; i < dims; ++i) {
+      const double range = x.col(i).maxCoeff() - x.col(i).minCoeff();
+      hyper_.length[i] = range > 0 ? range : 1;
+    }
+  }
+  if (constant_) return;
+  if (options.optimise && m > 1) {
+    auto logs = [&](const GpHyperparameters& h) {
+      Eigen::VectorXd p(dims + 2);
+      for (Eigen::Index i = 0; i < dims; ++i) p[i] = std::log(h.length[i]);
+      p[dims] = std::log(h.signal_variance);
+      p[dims + 1] = std::log(h.noise_variance);
+      return p;
+    };
+    const Eigen::VectorXd centre = logs(hyper_);
+    ceres::GradientProblemSolver::Options solver;
+    solver.max_num_iterations = options.max_iterations;
+    solver.logging_type = ceres::SILENT;
+    solver.function_tolerance = 1e-12;
+    solver.gradient_tolerance = 1e-10;
+    detail::quiet_ceres();
+    ceres::GradientProblem problem(new NegativeLogPosterior(x_, y_, options_, centre));
+    // The likelihood has several maxima (a smooth fit, or all noise): a few
+    // starts, shorter length scales and more noise, keep the best.
+    double best = INFINITY;
+    for (double length_factor : {1.0, 0.3, 0.1})
+      for (double noise : {hyper_.noise_variance, 0.1}) {
+        Eigen::VectorXd p = centre;
+        p.head(dims).array() += std::log(length_factor);
+        p[dims + 1] = std::log(noise);
+        ceres::GradientProblemSolver::Summary summary;
+        ceres::Solve(solver, problem, p.data(), &summary);
+        if (!summary.IsSolutionUsable() || !(summary.final_cost < best)) continue;
+        best = summary.final_cost;
+        converged_ = summary.termination_type == ceres::CONVERGENCE;
+        message_ = converged_ ? "" : summary.message;
+        start_ = p;
+      }
+    if (!std::isfinite(best)) {
+      converged_ = false;
+      message_ = "no start of the hyperparameter optimisation gave a usable solution";
+    } else {
+      hyper_ = from_logs(start_.data(), dims);
+    }
+  }
+  factorise();
+}
+
+void GaussianProcess::factorise() {
+  Eigen::MatrixXd k = kernel_matrix(x_, hyper_);
+  k.diagonal().array() += hyper_.noise_variance + options_.jitter * hyper_.signal_variance;
+  const Eigen::LLT<Eigen::MatrixXd> llt(k);
+  if (llt.info() != Eigen::Success) throw_data("", "the GP's kernel matrix is not positive definite");
+  chol_ = llt.matrixL();
+  alpha_ = llt.solve(y_);
+  log_likelihood_ = log_marginal_likelihood(x_, y_, hyper_, options_.jitter, nullptr);
+}
+
+double GaussianProcess::mean(const Eigen::VectorXd& q) const {
+  if (constant_) return offset_;
+  double s = 0;
+  for (Eigen::Index a = 0; a < x_.rows(); ++a) {
+    const double r2 = ((x_.row(a).transpose() - q).array() / hyper_.length.array()).square().sum();
+    s += hyper_.signal_variance * std::exp(-0.5 * r2) * alpha_[a];
+  }
+  return offset_ + scale_ * s;
+}
+
+double GaussianProcess::variance(const Eigen::VectorXd& q) const {
+  if (constant_) return 0;
+  Eigen::VectorXd k(x_.rows());
+  for (Eigen::Index a = 0; a < x_.rows(); ++a) {
+    const double r2 = ((x_.row(a).transpose() - q).array() / hyper_.length.array()).square().sum();
+    k[a] = hyper_.signal_variance * std::exp(-0.5 * r2);
+  }
+  const Eigen::VectorXd v = chol_.triangularView<Eigen::Lower>().solve(k);
+  return scale_ * scale_ * std::max(0.0, hyper_.signal_variance - v.squaredNorm());
+}
+
+}  // namespace dmptk

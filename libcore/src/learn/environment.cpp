@@ -1,0 +1,215 @@
+#include "dmptk/learn/environment.hpp"
+
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/io.hpp"
+#include "dmptk/core/table_io.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+namespace dmptk {
+
+namespace {
+std::string errno_text() { return std::strerror(errno); }
+}  // namespace
+
+Environment::Environment(std::string command, double timeout) : command_(std::move(command)), timeout_(timeout) {
+  if (command_.empty()) throw_usage("the environment command is empty");
+  if (!(timeout > 0)) throw_usage("the environment timeout must be positive");
+  // Standard input through a socket, so that writing to an environment that
+  // has exited gives EPIPE (MSG_NOSIGNAL) instead of killing us with SIGPIPE.
+  int in_pair[2], out_pipe[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in_pair) != 0)
+    throw_data("", "cannot create the environment's input: " + errno_text());
+  if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
+    ::close(in_pair[0]);
+    ::close(in_pair[1]);
+    throw_data("", "cannot create the environment's output: " + errno_text());
+  }
+  ::shutdown(in_pair[1], SHUT_WR);  // the child only reads its end
+  const pid_t pid = ::fork();
+  if (pid < 0) throw_data("", "cannot start the environment: " + errno_text());
+  if (pid == 0) {
+    ::setpgid(0, 0);  // its own process group: stopping it stops a pipeline's every process
+    ::dup2(in_pair[1], STDIN_FILENO);
+    ::dup2(out_pipe[1], STDOUT_FILENO);
+    ::execl("/bin/sh", "sh", "-c", command_.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  pid_ = pid;
+  ::setpgid(pid, pid);  // (also here: whichever runs first)
+  ::close(in_pair[1]);
+  ::close(out_pipe[1]);
+  to_ = in_pair[0];
+  ::shutdown(to_, SHUT_RD);
+  from_ = out_pipe[0];
+}
+
+Environment::~Environment() { stop(); }
+
+void Environment::stop() {
+  if (to_ >= 0) ::close(to_);  // end of input: an environment ends its outcome table and exits
+  to_ = -1;
+  if (pid_ > 0) {
+    int status = 0;
+    bool done = false;
+    for (int i = 0; i < 100 && !done; ++i) {  // up to 1 s
+      done = ::waitpid(pid_, &status, WNOHANG) == pid_;
+      if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::kill(-pid_, SIGKILL);  // the group: children of a script or pipeline too
+    if (!done) ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+  }
+  if (from_ >= 0) ::close(from_);
+  from_ = -1;
+}
+
+void Environment::fail(const std::string& what, const std::string& note) {
+  stop();
+  std::string shown = what;  // its answer may hold control bytes, even NUL
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  throw_data("environment '" + command_ + "'", shown + note + " (roll-out " + std::to_string(number_) + ")");
+}
+
+std::string Environment::next_line() {
+  // (A timeout beyond ten years is no timeout: the clock's range ends near 292 years.)
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(std::min(timeout_, 3.2e8)));
+  for (;;) {
+    const std::size_t newline = buffer_.find('\n');
+    if (newline != std::string::npos) {
+      std::string line = buffer_.substr(0, newline);
+      buffer_.erase(0, newline + 1);
+      return line;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) fail("no answer within " + format_number(timeout_) + " s",
+                              " (" + parameter("env-timeout", "the environment's timeout") + ")");
+    pollfd p{from_, POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready < 0) fail("cannot wait for its answer: " + errno_text());
+    if (ready == 0) continue;
+    char chunk[4096];
+    const ssize_t got = ::read(from_, chunk, sizeof chunk);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) fail(ended("it closed its output"));
+    buffer_.append(chunk, static_cast<std::size_t>(got));
+    if (buffer_.size() > (1u << 24)) fail("its answer is a line of more than 16 MiB");
+  }
+}
+
+std::string Environment::ended(const std::string& otherwise) {
+  // It has exited, or is about to: wait a little for its status (it may also
+  // have closed its output and gone on running; then stop() kills it).
+  int status = 0;
+  for (int i = 0; i < 100; ++i) {
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      ::kill(-pid_, SIGKILL);
+      pid_ = -1;
+      std::string how = otherwise;
+      if (WIFEXITED(status)) how = "it exited with status " + std::to_string(WEXITSTATUS(status));
+      else if (WIFSIGNALED(status)) how = "it was killed by signal " + std::to_string(WTERMSIG(status));
+      return how + " after " + std::to_string(count_) + " roll-outs";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return otherwise + " after " + std::to_string(count_) + " roll-outs";
+}
+
+Eigen::VectorXd Environment::roll_out(const Table& trajectory, long number) {
+  number_ = number > 0 ? number : count_ + 1;
+  if (pid_ < 0 && to_ < 0) fail("it has been stopped");
+  Output text = Output::to_string();
+  write_table(text, trajectory);
+  text.commit();  // (drains the buffer into the string)
+  const std::string& data = text.str();
+  for (std::size_t sent = 0; sent < data.size();) {
+    const ssize_t n = ::send(to_, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(ended("cannot send the trajectory: " + errno_text()));
+    sent += static_cast<std::size_t>(n);
+  }
+  try {
+    while (!parser_.line(next_line())) {
+    }
+  } catch (const Error& e) {
+    if (!e.where().empty()) throw;  // from fail(): already complete
+    fail(e.message());
+  }
+  ++count_;
+  return parser_.row();
+}
+
+bool OutcomeParser::line(std::string_view line) {
+  const auto quote = [&] { return std::string(line.substr(0, 80)); };
+  if (line.empty() || (columns_.empty() && line[0] == '#')) return false;  // blank lines, and the header's comments
+  if (columns_.empty()) {
+    std::vector<std::string> names;
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      names.emplace_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (!valid_name(names[i])) throw Error("", "its first line is not an outcome table's header: '" + quote() + "'");
+      for (std::size_t j = 0; j < i; ++j)
+        if (names[j] == names[i]) throw Error("", "its header names column '" + names[i] + "' twice");
+    }
+    columns_ = std::move(names);
+    row_.resize(static_cast<Eigen::Index>(columns_.size()));
+    return false;
+  }
+  std::size_t start = 0;
+  for (Eigen::Index i = 0; i < row_.size(); ++i) {
+    const std::size_t comma = line.find(',', start);
+    if ((comma == std::string_view::npos) != (i + 1 == row_.size()))
+      throw Error("", "its answer '" + quote() + "' does not have the " + std::to_string(row_.size()) + " values of its header");
+    const std::string_view field = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    double v;
+    if (!read_number(field.data(), field.data() + field.size(), v))
+      throw Error("", "its answer '" + quote() + "' is not an outcome row (column " + columns_[static_cast<std::size_t>(i)] + ")");
+    row_[i] = v;
+    start = comma + 1;
+  }
+  return true;
+}
+
+EnvironmentEvaluation::EnvironmentEvaluation(Options options) : options_(std::move(options)) {}
+
+Eigen::VectorXd EnvironmentEvaluation::evaluate(const Movement& movement) {
+  const Table table = movement.trajectory();
+  for (int attempt = 0;; ++attempt) {
+    try {
+      if (!environment_) environment_ = std::make_unique<Environment>(options_.command, options_.timeout);
+      return environment_->roll_out(table, movement.number);
+    } catch (const Error& e) {
+      environment_.reset();  // stopped already; a new one for the next attempt
+      if (attempt >= options_.restarts || e.kind() != ErrorKind::data) throw;
+      if (options_.warn)
+        options_.warn(compose(e.where(), e.message()) + "; roll-out " + std::to_string(movement.number) +
+                      " of the run: starting it again (restart " + std::to_string(attempt + 1) + " of " +
+                      std::to_string(options_.restarts) + ")");
+    }
+  }
+}
+
+const std::vector<std::string>& EnvironmentEvaluation::outcome_columns() const {
+  return environment_ ? environment_->columns() : none_;
+}
+
+}  // namespace dmptk

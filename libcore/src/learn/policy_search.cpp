@@ -1,0 +1,91 @@
+#include "dmptk/learn/policy_search.hpp"
+
+#include "dmptk/learn/cmaes.hpp"
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/io.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace dmptk {
+
+const char* to_string(PolicyMethod method) { return method == PolicyMethod::power ? "power" : "cmaes"; }
+
+double default_sigma_fraction(const std::string& group) {
+  if (group == "w") return 0.1;
+  return 0.02;  // g, tau, release and other movement parameters
+}
+
+Eigen::VectorXd exploration_sigma(const ThetaLayout& layout, const std::vector<GroupSigma>& overrides) {
+  for (const auto& o : overrides) {
+    bool found = false;
+    for (Eigen::Index i = 0; i < layout.size() && !found; ++i) found = layout.group(i) == o.group;
+    if (!found)
+      throw_usage(parameter("sigma", "the exploration sigma") + ": '" + o.group + "' is not a group that " +
+                  parameter("learn", "the learned groups") + " learns");
+  }
+  Eigen::VectorXd sigma(layout.size());
+  for (Eigen::Index i = 0; i < layout.size(); ++i) {
+    double fraction = default_sigma_fraction(layout.group(i));
+    for (const auto& o : overrides)
+      if (o.group == layout.group(i)) fraction = o.fraction;
+    sigma[i] = fraction * layout.scale()[i];
+  }
+  return sigma;
+}
+
+PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Search& search,
+                                 const PolicySearchOptions& o) {
+  PolicySearchResult best;
+  Dmp dmp = start;
+  // Runs theta, and leaves it as executed (tau and release within their limits): that is what is logged and kept.
+  auto run = [&](Eigen::VectorXd& theta, const char* what) {
+    layout.set(theta, dmp);
+    theta = layout.get(dmp);
+    const Search::Trial r = search.roll_out(theta, dmp, what);
+    // A return that underflows counts as the smallest positive one (PoWER needs r > 0).
+    return std::pair{r.error, std::max(r.reward, std::numeric_limits<double>::min())};
+  };
+  auto result = [&] {
+    const Search::Best& b = search.best();
+    best.dmp = b.parameters.size() ? b.dmp : start;
+    best.error = b.error;
+    best.reached = b.reached;
+    best.rollouts = search.rollouts();
+    return best;
+  };
+  Eigen::VectorXd theta0 = layout.get(start);
+  const Eigen::VectorXd sigma = exploration_sigma(layout, o.sigma);
+  const auto [error0, reward0] = run(theta0, "start");
+  if (search.done()) return result();
+  Eigen::VectorXd theta(theta0.size());
+  if (o.method == PolicyMethod::power) {
+    Power power(theta0, sigma, o.power, o.seed);
+    power.reserve(std::min<long>(search.max_rollouts(), 4096));  // it grows by doubling past this
+    power.add(theta0, reward0);
+    int since_update = 0;
+    while (!search.done() && search.rollouts() < search.max_rollouts() - 1) {
+      theta = power.explore();
+      const double reward = run(theta, "exploration").second;
+      power.add(theta, reward);
+      if (++since_update == o.rollouts_per_update) {
+        power.update();
+        since_update = 0;
+      }
+    }
+    best.updates = power.updates();
+    theta = power.mean();
+  } else {
+    Cmaes cmaes(theta0, sigma, 1.0, o.population, o.seed);
+    while (!search.done() && search.rollouts() < search.max_rollouts() - 1) {
+      theta = cmaes.ask();
+      cmaes.tell(run(theta, "exploration").first);
+    }
+    best.updates = cmaes.generations();
+    theta = cmaes.mean();
+  }
+  if (!search.done()) best.mean_error = run(theta, "mean").first;
+  return result();
+}
+
+}  // namespace dmptk

@@ -1,0 +1,99 @@
+#include "dmptk/learn/search.hpp"
+
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/io.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace dmptk {
+
+Table movement_table(Integrator& integrator, const Dmp& dmp, double dt) {
+  RollOutOptions roll;
+  roll.dt = 0.002;
+  if (dt > 0) {
+    roll.dt = dt;
+  } else {
+    for (const auto& [k, v] : dmp.extra_metadata)
+      if (k == "sample_dt")
+        if (auto n = parse_number(v); n && *n > 0) roll.dt = *n;
+  }
+  Trajectory trajectory;
+  integrator.roll_out(dmp, roll, trajectory);
+  return trajectory_to_table(trajectory);
+}
+
+Search::Search(Evaluation& evaluation, Target target, Goal goal, std::vector<std::string> parameter_names,
+               RolloutLog log, Options options)
+    : evaluation_(evaluation),
+      target_(std::move(target)),
+      goal_(std::move(goal)),
+      parameter_names_(std::move(parameter_names)),
+      log_(std::move(log)),
+      options_(std::move(options)) {
+  best_.error = std::numeric_limits<double>::infinity();
+  if (!log_.outcome_columns().empty()) bind(log_.outcome_columns(), log_.path());
+}
+
+void Search::bind(std::vector<std::string> columns, const std::string& where) {
+  for (const std::string& name : options_.required)
+    if (std::find(columns.begin(), columns.end(), name) == columns.end())
+      throw_usage(parameter("success", "the success column") + ": the environment's outcome has no column '" + name +
+                  "'");
+  log_.check_columns(columns, where);
+  bound_ = target_.bind(columns);
+  goal_.bind(columns);
+  outcome_columns_ = std::move(columns);
+}
+
+Eigen::VectorXd Search::targeted(const Eigen::VectorXd& outcome) const {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(bound_.size()));
+  for (std::size_t i = 0; i < bound_.size(); ++i) v[static_cast<Eigen::Index>(i)] = outcome[bound_[i]];
+  return v;
+}
+
+Search::Trial Search::roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp, std::string_view what) {
+  Trial t;
+  const long number = rollouts_ + 1;
+  if (std::optional<Eigen::VectorXd> logged = log_.replay(parameters)) {
+    t.outcome = std::move(*logged);
+    t.replayed = true;
+  } else {
+    const std::function<Table()> trajectory = [&] {
+      try {
+        return movement_table(integrator_, dmp, options_.dt);
+      } catch (const Error& e) {  // the movement cannot be made (it overflows, ...): name the roll-out
+        std::string where = "roll-out " + std::to_string(number);
+        if (!e.where().empty()) where.append(" (").append(e.where()).append(")");
+        throw Error(where, e.message(), e.kind());
+      }
+    };
+    t.outcome = evaluation_.evaluate(Movement{number, parameters, parameter_names_, trajectory});
+    if (outcome_columns_.empty()) {
+      bind(evaluation_.outcome_columns(), evaluation_.name());
+    } else if (evaluation_.outcome_columns() != outcome_columns_) {
+      throw_data(evaluation_.name(), "its outcome columns differ from the log's");
+    }
+  }
+  t.error = target_.error(t.outcome, bound_);
+  t.reward = target_.reward(t.error);
+  rollouts_ = number;
+  if (!t.replayed) log_.append(number, parameters, outcome_columns_, t.outcome, t.error, t.reward);
+  t.reached = goal_.reached(target_, t.error, t.outcome, targeted(t.outcome));
+  if (becomes_result(t.reached, t.error, best_.reached, best_.error)) {
+    best_.parameters = parameters;
+    best_.dmp = dmp;
+    best_.error = t.error;
+    best_.reached = t.reached;
+  }
+  if (t.reached || rollouts_ >= options_.max_rollouts) done_ = true;
+  if (options_.progress) {
+    std::string text = "roll-out ";
+    text.append(std::to_string(number)).append(t.replayed ? " (from the log)" : "").append(" (").append(what);
+    text.append("): error ").append(format_number(t.error)).append(", best ").append(format_number(best_.error));
+    options_.progress(text.append(t.reached ? ", reached" : ""));
+  }
+  return t;
+}
+
+}  // namespace dmptk

@@ -1,0 +1,184 @@
+// The learning layer's shared loop in process: the evaluation seam, the
+// roll-out log (write, replay on resume), goal and budget, best kept.
+#include "dmptk/learn/search.hpp"
+
+#include "dmptk/core/error.hpp"
+#include "dmptk/core/io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace dmptk;
+
+namespace {
+
+Dmp one_dof() {
+  Dmp d;
+  d.dofs = {"x"};
+  d.y0 = Eigen::VectorXd::Zero(1);
+  d.g = Eigen::VectorXd::Ones(1);
+  d.w = Eigen::MatrixXd::Zero(3, 1);
+  return d;
+}
+
+std::string error_of(const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+struct TempPath {
+  std::string path;
+  TempPath() {
+    char name[] = "/tmp/dmptk-search-test.XXXXXX";
+    const int fd = ::mkstemp(name);
+    ::close(fd);
+    ::unlink(name);
+    path = name;
+  }
+  ~TempPath() { std::remove(path.c_str()); }
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// outcome o = 2 p: the target o = 1 is at p = 0.5; error |2p - 1|.
+FunctionEvaluation doubling() {
+  return FunctionEvaluation({"o"}, [](const Eigen::VectorXd& p) { return Eigen::VectorXd(2 * p); });
+}
+
+}  // namespace
+
+TEST(Search, ScoresKeepsTheBestAndStopsAtTheGoalOrTheBudget) {
+  FunctionEvaluation world = doubling();
+  Search::Options o;
+  o.max_rollouts = 4;
+  Search search(world, Target::from({{"o", 1}}), Goal(0.01), {"p"}, RolloutLog(), o);
+  const Dmp dmp = one_dof();
+  const Search::Trial a = search.roll_out(Eigen::VectorXd::Constant(1, 0.2), dmp, "a");
+  EXPECT_DOUBLE_EQ(a.error, 0.6);
+  EXPECT_DOUBLE_EQ(a.reward, std::exp(-0.6));
+  EXPECT_FALSE(a.reached);
+  search.roll_out(Eigen::VectorXd::Constant(1, 0.4), dmp, "b");  // error 0.2: the best
+  search.roll_out(Eigen::VectorXd::Constant(1, 0.9), dmp, "c");  // error 0.8
+  EXPECT_FALSE(search.done());
+  EXPECT_DOUBLE_EQ(search.best().error, 0.2);
+  EXPECT_DOUBLE_EQ(search.best().parameters[0], 0.4);
+  search.roll_out(Eigen::VectorXd::Constant(1, 0.3), dmp, "d");
+  EXPECT_TRUE(search.done());  // the budget
+  EXPECT_EQ(search.rollouts(), 4);
+  EXPECT_EQ(world.evaluations(), 4);
+}
+
+TEST(Search, TheFirstRolloutThatReachesTheGoalIsTheResult) {
+  FunctionEvaluation world = doubling();
+  Search search(world, Target::from({{"o", 1}}), Goal(0.1), {"p"}, RolloutLog(), {});
+  const Dmp dmp = one_dof();
+  search.roll_out(Eigen::VectorXd::Constant(1, 0.46), dmp, "");  // error 0.08: reached
+  EXPECT_TRUE(search.done());
+  EXPECT_TRUE(search.best().reached);
+  EXPECT_DOUBLE_EQ(search.best().parameters[0], 0.46);
+}
+
+TEST(Search, ToleranceGroupsAndSuccessColumn) {
+  FunctionEvaluation world({"x", "y", "ok"}, [](const Eigen::VectorXd& p) {
+    return Eigen::Vector3d(p[0], p[1], p[0] > 1 ? 1 : 0).eval();
+  });
+  const Target target = Target::from({{"x", 1}, {"y", 2}});
+  Search tolerant(world, target, Goal(1e-9, "", {Goal::tolerance_group({"x"}, 0.1, target),
+                                                 Goal::tolerance_group({"y"}, 0.5, target)}),
+                  {"a", "b"}, RolloutLog(), {});
+  EXPECT_TRUE(tolerant.roll_out(Eigen::Vector2d(1.05, 2.4), one_dof(), "").reached);
+  Search succeeding(world, target, Goal(1e-9, "ok"), {"a", "b"}, RolloutLog(), {});
+  EXPECT_FALSE(succeeding.roll_out(Eigen::Vector2d(0.9, 2), one_dof(), "").reached);
+  EXPECT_TRUE(succeeding.roll_out(Eigen::Vector2d(1.1, 0), one_dof(), "").reached);
+  EXPECT_EQ(error_of([&] { Goal::tolerance_group({"z"}, 0.1, target); }),
+            "the tolerance: 'z' is not a column of the target");
+}
+
+TEST(Search, TheLogIsWrittenAndReplayedOnResume) {
+  TempPath log;
+  const Dmp dmp = one_dof();
+  const std::vector<double> ps = {0.1, 0.3, 0.45};
+  {
+    FunctionEvaluation world = doubling();
+    Search search(world, Target::from({{"o", 1}}), Goal(0.01), {"p"},
+                  RolloutLog::create(log.path, {"p"}, {{"tool", "test"}}), {});
+    for (double p : ps) search.roll_out(Eigen::VectorXd::Constant(1, p), dmp, "");
+  }
+  std::string expected = "# kind=rollout-log\n# tool=test\nrollout,p.p,o,error,reward\n";
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double e = std::abs(2 * ps[i] - 1);
+    expected += std::to_string(i + 1) + "," + format_number(ps[i]) + "," + format_number(2 * ps[i]) + "," +
+                format_number(e) + "," + format_number(std::exp(-e)) + "\n";
+  }
+  EXPECT_EQ(read(log.path), expected);
+  // Resumed: the three are answered from the log, the fourth by the evaluation and appended.
+  FunctionEvaluation world = doubling();
+  Search search(world, Target::from({{"o", 1}}), Goal(0.01), {"p"}, RolloutLog::resume(log.path, {"p"}, {}), {});
+  for (double p : ps) EXPECT_TRUE(search.roll_out(Eigen::VectorXd::Constant(1, p), dmp, "").replayed);
+  EXPECT_EQ(world.evaluations(), 0);
+  EXPECT_FALSE(search.roll_out(Eigen::VectorXd::Constant(1, 0.5), dmp, "").replayed);
+  EXPECT_EQ(world.evaluations(), 1);
+  EXPECT_TRUE(search.done());
+  EXPECT_NE(read(log.path).find("\n4,0.5,1,0,1\n"), std::string::npos);
+  // A run that asks for other parameters is not this log's.
+  FunctionEvaluation other = doubling();
+  Search wrong(other, Target::from({{"o", 1}}), Goal(0.01), {"p"}, RolloutLog::resume(log.path, {"p"}, {}), {});
+  EXPECT_NE(error_of([&] { wrong.roll_out(Eigen::VectorXd::Constant(1, 0.2), dmp, ""); })
+                .find("roll-out 1 of the log was made with other parameters (p.p = 0.1, this run asks for 0.2)"),
+            std::string::npos);
+}
+
+TEST(Search, ALogIsNeverOverwritten) {
+  TempPath log;
+  std::ofstream(log.path) << "x\n";
+  EXPECT_NE(error_of([&] { RolloutLog::create(log.path, {"p"}, {}); }).find("exists: continue it with"),
+            std::string::npos);
+}
+
+TEST(Evaluation, AFunctionsValuesAreChecked) {
+  const Dmp dmp = one_dof();
+  FunctionEvaluation short_one({"a", "b"}, [](const Eigen::VectorXd&) { return Eigen::VectorXd::Zero(1).eval(); });
+  Search s1(short_one, Target::from({{"a", 0}}), Goal(0.1), {"p"}, RolloutLog(), {});
+  EXPECT_EQ(error_of([&] { s1.roll_out(Eigen::VectorXd::Zero(1), dmp, ""); }),
+            "function: it returned 1 values for the 2 outcome columns");
+  FunctionEvaluation nan({"a"}, [](const Eigen::VectorXd&) { return Eigen::VectorXd::Constant(1, NAN).eval(); });
+  Search s2(nan, Target::from({{"a", 0}}), Goal(0.1), {"p"}, RolloutLog(), {});
+  EXPECT_EQ(error_of([&] { s2.roll_out(Eigen::VectorXd::Zero(1), dmp, ""); }),
+            "function: its outcome 'a' is nan, not a finite number");
+  EXPECT_EQ(error_of([] { FunctionEvaluation({"a", "a"}, FunctionEvaluation::OfParameters{}); }),
+            "the outcome names column 'a' twice");
+}
+
+TEST(Evaluation, TheTargetMustBeInTheOutcome) {
+  FunctionEvaluation world = doubling();
+  Search search(world, Target::from({{"q", 1}}), Goal(0.1), {"p"}, RolloutLog(), {});
+  EXPECT_EQ(error_of([&] { search.roll_out(Eigen::VectorXd::Zero(1), one_dof(), ""); }),
+            "the target: the environment's outcome has no column 'q' (it has o)");
+}
+
+// Library messages name the caller's parameters by their meaning; a tool
+// renders them as its options (cli::shown; see cli_test).
+TEST(Error, ParametersAreNamedByTheirMeaning) {
+  EXPECT_EQ(error_of([] { Target::from({{"x", 1}, {"x", 2}}); }), "the target names column 'x' twice");
+  try {
+    Target::from({{"x", 1}, {"x", 2}});
+  } catch (const Error& e) {
+    EXPECT_EQ(render(e.message(), [](std::string_view key, std::string_view) { return "--" + std::string(key); }),
+              "--target names column 'x' twice");
+  }
+}

@@ -1,0 +1,151 @@
+#include "common/learner.hpp"
+
+#include "common/cli.hpp"
+#include "dmptk/core/io.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace dmptk::cli {
+
+namespace {
+enum RolloutCode { weights_code = 1200, reward_code, env_timeout_code, env_restart_code, log_code, resume_code };
+}  // namespace
+
+const char* const rollout_options_help = R"(  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25
+      --weights C=W[,...]  weights of the target's columns in the error (default 1)
+      --reward SHAPE       exp (default, r = exp(-error) as in the paper) or
+                           inverse (r = 1/(1+error))
+  -e, --env CMD            the environment, run once as /bin/sh -c CMD
+      --env-timeout S      seconds to wait for each outcome (default 60)
+      --env-restart N      when the environment fails during a roll-out, start
+                           it again and repeat the roll-out, up to N times in a
+                           row (default 0)
+      --log FILE           append every roll-out to FILE as it completes (never
+                           overwrites an existing FILE)
+      --resume FILE        continue the run logged in FILE: its roll-outs are
+                           not repeated, new ones are appended to it
+)";
+
+std::vector<option> with_rollout_options(std::vector<option> o) {
+  for (const option& m : std::initializer_list<option>{
+           {"target", required_argument, nullptr, 't'},          {"weights", required_argument, nullptr, weights_code},
+           {"reward", required_argument, nullptr, reward_code},  {"env", required_argument, nullptr, 'e'},
+           {"env-timeout", required_argument, nullptr, env_timeout_code},
+           {"env-restart", required_argument, nullptr, env_restart_code},
+           {"log", required_argument, nullptr, log_code},        {"resume", required_argument, nullptr, resume_code}})
+    o.push_back(m);
+  return o;
+}
+
+bool RolloutOptions::handle(int code, const char* value) {
+  switch (code) {
+    case 't': target_text = value; return true;
+    case weights_code:
+      weights_text = value;
+      if (weights_text.empty()) throw_usage("--weights names no columns");
+      return true;
+    case reward_code: reward = static_cast<Target::Reward>(parse_choice("--reward", value, {"exp", "inverse"})); return true;
+    case 'e': environment.command = value; return true;
+    case env_timeout_code: environment.timeout = parse_positive("--env-timeout", value); return true;
+    case env_restart_code: environment.restarts = parse_int("--env-restart", value, 0, 1000000); return true;
+    case log_code: log = output_path(value, "--log"); return true;
+    case resume_code: resume = output_path(value, "--resume"); return true;
+    default: return false;
+  }
+}
+
+Target RolloutOptions::target() const {
+  if (target_text.empty()) throw_usage("--target is required");
+  if (environment.command.empty()) throw_usage("--env CMD is required");
+  Target t = Target::from(parse_assignments("--target", target_text));
+  if (!weights_text.empty()) t.weigh(parse_assignments("--weights", weights_text));
+  t.reward_shape = reward;
+  return t;
+}
+
+std::vector<Goal::Tolerance> parse_tolerances(std::string_view text, const Target& target) {
+  std::vector<Goal::Tolerance> groups;
+  for (const std::string& item : split_commas(text)) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) throw_usage("--tolerance: '" + item + "' is not C[+C...]=T");
+    std::vector<std::string> names;
+    const std::string_view joined = std::string_view(item).substr(0, eq);
+    for (std::size_t from = 0;;) {
+      const std::size_t plus = joined.find('+', from);
+      names.emplace_back(joined.substr(from, plus == std::string_view::npos ? std::string_view::npos : plus - from));
+      if (plus == std::string_view::npos) break;
+      from = plus + 1;
+    }
+    const auto value = parse_number(std::string_view(item).substr(eq + 1));
+    groups.push_back(Goal::tolerance_group(names, value ? *value : std::nan(""), target));
+  }
+  if (groups.empty()) throw_usage("--tolerance names no columns");
+  return groups;
+}
+
+bool LearnerOptions::handle(int code, const char* value) {
+  if (rollout.handle(code, value)) return true;
+  switch (code) {
+    case precision_code: precision = parse_positive("--precision", value); return true;
+    case success_code:
+      if (!valid_name(value)) throw_usage("--success: '" + std::string(value) + "' is not a column name");
+      success = value;
+      return true;
+    case max_rollouts_code: max_rollouts = parse_int("--max-rollouts", value, 1, 1000000000); return true;
+    case dt_code: dt = parse_positive("--dt", value); return true;
+    case 'o': output = output_path(value); return true;
+    case binary_code: format = TableFormat::binary; return true;
+    case 'q': quiet = true; return true;
+    default: return false;
+  }
+}
+
+void LearnerOptions::check_output() const {
+  if (output != "-" && (same_file(output, rollout.log) || same_file(output, rollout.resume)))
+    throw_usage("-o and the log name the same file");
+}
+
+Run::Run(const LearnerOptions& o, Target target, Goal goal, std::vector<std::string> parameter_names,
+         RolloutLog::Metadata metadata) {
+  const RolloutOptions& r = o.rollout;
+  RolloutLog log;
+  if (!r.resume.empty()) {
+    if (!r.log.empty() && !same_file(r.log, r.resume))
+      throw_usage("--resume FILE continues the log FILE; give no other --log");
+    log = RolloutLog::resume(r.resume, parameter_names, std::move(metadata));
+  } else if (!r.log.empty()) {
+    log = RolloutLog::create(r.log, parameter_names, std::move(metadata));
+  }
+  EnvironmentEvaluation::Options environment = r.environment;
+  const bool quiet = o.quiet;
+  environment.warn = [quiet](const std::string& what) {
+    if (!quiet) std::fprintf(stderr, "%s: warning: %s\n", tool_name().c_str(), shown(what).c_str());
+  };
+  environment_ = std::make_unique<EnvironmentEvaluation>(std::move(environment));
+  Search::Options search;
+  search.max_rollouts = o.max_rollouts;
+  search.dt = o.dt;
+  if (!o.success.empty()) search.required.push_back(o.success);
+  if (!o.quiet && ::isatty(STDERR_FILENO))
+    search.progress = [](const std::string& line) { std::fprintf(stderr, "%s: %s\n", tool_name().c_str(), line.c_str()); };
+  search_ = std::make_unique<Search>(*environment_, std::move(target), std::move(goal), std::move(parameter_names),
+                                     std::move(log), std::move(search));
+}
+
+void add_learned_metadata(Dmp& learned, double error, bool reached, long rollouts, long updates) {
+  learned.extra_metadata.emplace_back("learned_error", format_number(error));
+  learned.extra_metadata.emplace_back("reached", reached ? "1" : "0");
+  learned.extra_metadata.emplace_back("rollouts", std::to_string(rollouts));
+  learned.extra_metadata.emplace_back("updates", std::to_string(updates));
+}
+
+void write_learned(const LearnerOptions& options, const Dmp& learned) {
+  Output out = Output::open(options.output);
+  write_table(out, dmps_to_table({learned}), options.format);
+  out.commit();
+}
+
+}  // namespace dmptk::cli

@@ -1,0 +1,76 @@
+// What the learners (manifold-learn, power-learn) share on the command line:
+// the roll-out options (--target/-t, --weights, --reward, --env/-e,
+// --env-timeout, --env-restart, --log, --resume), the options of a run
+// (--precision, --success, --max-rollouts, --dt, -o, --binary, -q), the run
+// itself (environment, log, search) and the learned_* metadata of the result.
+#pragma once
+
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/dmp/dmp.hpp"
+#include "dmptk/learn/environment.hpp"
+#include "dmptk/learn/search.hpp"
+
+#include <getopt.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dmptk::cli {
+
+struct RolloutOptions {
+  std::string target_text, weights_text;
+  Target::Reward reward = Target::Reward::exp;
+  EnvironmentEvaluation::Options environment;
+  std::string log, resume;  // paths, or empty
+  bool handle(int code, const char* value);
+  // After parsing: a usage error unless --target and --env were given; the target.
+  Target target() const;
+};
+// Appends those long options (no terminator: add the model options after, or {}).
+std::vector<option> with_rollout_options(std::vector<option> tool_options);
+extern const char* const rollout_options_help;
+
+// The getopt codes of the run's options, for a tool's long options.
+enum LearnerCode { precision_code = 1300, success_code, max_rollouts_code, dt_code, binary_code };
+
+struct LearnerOptions {
+  RolloutOptions rollout;
+  double precision = 0.01;
+  std::string success;
+  long max_rollouts;
+  double dt = -1;
+  std::string output = "-";
+  TableFormat format = TableFormat::text;
+  bool quiet = false;
+  explicit LearnerOptions(long default_max_rollouts) : max_rollouts(default_max_rollouts) {}
+  // Handles the roll-out options, the codes above, -o and -q.
+  bool handle(int code, const char* value);
+  // After parsing: a usage error when -o names the log.
+  void check_output() const;
+};
+
+// --tolerance "C[+C...]=T[,...]" over the target's columns.
+std::vector<Goal::Tolerance> parse_tolerances(std::string_view text, const Target& target);
+
+// A learner's run: the environment, the log (--log, --resume) and the search
+// over them, with warnings and progress on stderr (progress when it is a terminal).
+class Run {
+ public:
+  Run(const LearnerOptions& options, Target target, Goal goal, std::vector<std::string> parameter_names,
+      RolloutLog::Metadata metadata);
+  Search& search() { return *search_; }
+
+ private:
+  std::unique_ptr<EnvironmentEvaluation> environment_;
+  std::unique_ptr<Search> search_;
+};
+
+// The learned movement's metadata (learned_error, reached, rollouts, updates), appended.
+void add_learned_metadata(Dmp& learned, double error, bool reached, long rollouts, long updates);
+
+// Writes one dmp row to -o (atomically) in the chosen format.
+void write_learned(const LearnerOptions& options, const Dmp& learned);
+
+}  // namespace dmptk::cli

@@ -1,0 +1,41 @@
+// A throw: a joint trajectory executed by a serial chain, the ball let go at
+// the release time, its flight to the target plane.
+//
+// Release state: q and q' at t_r = t0 + release * (t_end - t0) from the cubic
+// Hermite interpolant of the samples (velocities from the table's yd.<joint>
+// columns, else from the smoothing differentiator); the hand's position is the
+// forward kinematics of q, its velocity the Jacobian's linear rows times q'.
+#pragma once
+
+#include "dmptk/world/ballistics.hpp"
+#include "dmptk/world/kinematics.hpp"
+#include "dmptk/core/trajectory.hpp"
+
+#include <Eigen/Core>
+
+namespace dmptk {
+
+struct ThrowOptions {
+  FlightOptions flight;
+  double release = -1;      // fraction of the duration; < 0: the trajectory's `release` metadata
+  Eigen::VectorXd posture;  // joints the trajectory does not move (size dof, or empty for zeros)
+  // Execution error added to every joint's position (size dof, or empty): the
+  // robot's repeatability. The limits are checked on the commanded motion.
+  Eigen::VectorXd joint_offset;
+};
+
+struct ThrowOutcome {
+  bool landed = false;  // the ball came down through the target plane
+  PlaneCrossing crossing;
+  double release_time = 0;  // s after the trajectory's first sample
+  Eigen::Vector3d release_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d release_velocity = Eigen::Vector3d::Zero();
+  // Worst excess over the joints' limits anywhere on the trajectory (0 when within).
+  double limit_position = 0;  // rad (or m)
+  double limit_velocity = 0;  // rad/s (or m/s)
+};
+
+// Throws Error when a trajectory column is not a joint of the chain, or the release is outside [0, 1].
+ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& trajectory, const ThrowOptions& options);
+
+}  // namespace dmptk
