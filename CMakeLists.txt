@@ -16,7 +16,8 @@ option(DMPTK_FUZZ "Build everything for libFuzzer (clang) and the fuzz/ targets"
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(DMPTK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(DMPTK_FUZZ)

@@ -14,12 +14,14 @@ foreach(bench ${DMPTK_BENCHMARKS})
 endforeach()
 
 # The start-up benchmark spawns the tools from the build's bin/ (DMPTK_BENCH_BIN_DIR overrides).
-target_compile_definitions(bench_startup PRIVATE DMPTK_BENCH_DEFAULT_BIN_DIR="$<TARGET_FILE_DIR:dmp-fit>")
+target_compile_definitions(bench_startup PRIVATE
+  DMPTK_BENCH_DEFAULT_BIN_DIR="$<TARGET_FILE_DIR:dmp-fit>")
 # bench_startup also pipes streams of tables through the simulated world's tools.
 add_dependencies(bench_startup dmp-fit dmp-run throw-sim cup-sim track-ball)
 # bench_world loads the shipped robot from the source tree (DMPTK_DATA_DIR overrides).
 target_compile_definitions(bench_world PRIVATE DMPTK_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # bench_generalize copies the shipped databases from the source tree (DMPTK_DATA_DIR overrides).
-target_compile_definitions(bench_generalize PRIVATE DMPTK_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(bench_generalize PRIVATE
+  DMPTK_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # bench_learner needs nothing more; it defines malloc and its family (a counting malloc
 # forwarding to glibc's) for its allocation counters, so it must stay a program of its own.

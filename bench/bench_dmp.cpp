@@ -16,10 +16,10 @@
 // The Part/ benchmarks (Differentiate, WithRestTail, ForcingTargets,
 // BasisNormalised, BasisActivations) split the totals into their parts.
 #include "dmptk/core/differentiate.hpp"
+#include "dmptk/core/trajectory.hpp"
 #include "dmptk/dmp/dmp.hpp"
 #include "dmptk/dmp/fit.hpp"
 #include "dmptk/dmp/integrator.hpp"
-#include "dmptk/core/trajectory.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -79,7 +79,8 @@ const dmptk::Trajectory& demo(bool derivatives) {
   return derivatives ? with : without;
 }
 
-void fit(benchmark::State& state, dmptk::FitMethod method, int basis, bool derivatives, double rest_tail) {
+void fit(benchmark::State& state, dmptk::FitMethod method, int basis, bool derivatives,
+         double rest_tail) {
   dmptk::FitOptions options;
   options.method = method;
   options.basis = basis;
@@ -153,7 +154,8 @@ void BM_WithRestTail(benchmark::State& state, bool derivatives) {
 }
 
 void BM_ForcingTargets(benchmark::State& state) {
-  const dmptk::Trajectory d = dmptk::with_rest_tail(demo(true), dmptk::DifferentiatorOptions{}, dmptk::FitOptions{}.rest_tail);
+  const dmptk::Trajectory d = dmptk::with_rest_tail(demo(true), dmptk::DifferentiatorOptions{},
+                                                    dmptk::FitOptions{}.rest_tail);
   const dmptk::DmpConstants c;
   const double tau = demo(true).t[samples - 1] - demo(true).t[0];
   const Eigen::VectorXd g = demo(true).y.row(samples - 1).transpose();
@@ -191,8 +193,9 @@ void BM_BasisActivations(benchmark::State& state) {
 }
 
 void register_all() {
-  const std::pair<dmptk::FitMethod, const char*> methods[] = {
-      {dmptk::FitMethod::lwr, "lwr"}, {dmptk::FitMethod::ls, "ls"}, {dmptk::FitMethod::ceres, "ceres"}};
+  const std::pair<dmptk::FitMethod, const char*> methods[] = {{dmptk::FitMethod::lwr, "lwr"},
+                                                              {dmptk::FitMethod::ls, "ls"},
+                                                              {dmptk::FitMethod::ceres, "ceres"}};
   const double default_tail = dmptk::FitOptions{}.rest_tail;
   for (const auto& [method, name] : methods)
     for (int basis : {10, 50})
@@ -200,25 +203,31 @@ void register_all() {
         const std::string label = std::string("Fit/") + name + "/basis:" + std::to_string(basis) +
                                   (derivatives ? "/derivs:given" : "/derivs:smoothed");
         benchmark::RegisterBenchmark(label.c_str(), fit, method, basis, derivatives, default_tail)
-            ->Unit(method == dmptk::FitMethod::ceres ? benchmark::kMillisecond : benchmark::kMicrosecond);
+            ->Unit(method == dmptk::FitMethod::ceres ? benchmark::kMillisecond
+                                                     : benchmark::kMicrosecond);
       }
   // Without the rest tail: the 1000 demonstrated samples only.
   for (bool derivatives : {true, false}) {
-    const std::string label = std::string("Fit/lwr/basis:10") + (derivatives ? "/derivs:given" : "/derivs:smoothed") +
-                              "/rest_tail:0";
+    const std::string label = std::string("Fit/lwr/basis:10") +
+                              (derivatives ? "/derivs:given" : "/derivs:smoothed") + "/rest_tail:0";
     benchmark::RegisterBenchmark(label.c_str(), fit, dmptk::FitMethod::lwr, 10, derivatives, 0.0)
         ->Unit(benchmark::kMicrosecond);
   }
   for (int basis : {10, 50})
     for (bool derivatives : {false, true}) {
-      const std::string label = "RollOut/basis:" + std::to_string(basis) + (derivatives ? "/y+yd+ydd" : "/y");
-      benchmark::RegisterBenchmark(label.c_str(), roll_out, basis, derivatives)->Unit(benchmark::kMicrosecond);
+      const std::string label =
+          "RollOut/basis:" + std::to_string(basis) + (derivatives ? "/y+yd+ydd" : "/y");
+      benchmark::RegisterBenchmark(label.c_str(), roll_out, basis, derivatives)
+          ->Unit(benchmark::kMicrosecond);
     }
-  benchmark::RegisterBenchmark("Part/Differentiate", BM_Differentiate)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("Part/WithRestTail/derivs:given", BM_WithRestTail, true)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Part/Differentiate", BM_Differentiate)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Part/WithRestTail/derivs:given", BM_WithRestTail, true)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("Part/WithRestTail/derivs:smoothed", BM_WithRestTail, false)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("Part/ForcingTargets", BM_ForcingTargets)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Part/ForcingTargets", BM_ForcingTargets)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("Part/BasisNormalised", BM_BasisNormalised)->Arg(10)->Arg(50);
   benchmark::RegisterBenchmark("Part/BasisActivations", BM_BasisActivations)->Arg(10)->Arg(50);
 }

@@ -6,11 +6,11 @@
 // cached summaries and hyperparameters, build the generalizer, answer.
 #include "bench_util.hpp"
 
+#include "dmptk/core/rng.hpp"
+#include "dmptk/core/table_io.hpp"
 #include "dmptk/generalize/database.hpp"
 #include "dmptk/generalize/example_cache.hpp"
 #include "dmptk/generalize/generalize.hpp"
-#include "dmptk/core/rng.hpp"
-#include "dmptk/core/table_io.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -69,7 +69,8 @@ std::string synthetic_database(int count) {
     t.data.resize(n, 4);
     for (int i = 0; i < n; ++i) {
       const double u = static_cast<double>(i) / (n - 1), s = u * u * u * (10 - 15 * u + 6 * u * u);
-      t.data.row(i) << u * duration, 0.1 + 0.3 * x * s, -0.2 + 0.5 * y * s, 0.3 * std::sin(x + y) * s + 0.05 * s;
+      t.data.row(i) << u * duration, 0.1 + 0.3 * x * s, -0.2 + 0.5 * y * s,
+          0.3 * std::sin(x + y) * s + 0.05 * s;
     }
     Output out = Output::open(Database::example_path(dir.string(), k + 1));
     write_table(out, t);
@@ -131,7 +132,8 @@ void BM_Query10k(benchmark::State& state) {
     query_once(db, q, static_cast<int>(state.range(0)));
   }
   dmptk_bench::count_faults(state, before);
-  state.SetLabel("10,000 examples, --neighbours " + std::to_string(state.range(0)) + ", cache warm, random queries");
+  state.SetLabel("10,000 examples, --neighbours " + std::to_string(state.range(0)) +
+                 ", cache warm, random queries");
 }
 BENCHMARK(BM_Query10k)->Name("Generalize/synthetic-10k")->Arg(32)->Unit(benchmark::kMicrosecond);
 

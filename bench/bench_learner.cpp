@@ -22,11 +22,11 @@
 // calloc, realloc and the aligned allocators, which operator new and Eigen's allocator both
 // end in), from the counting malloc below. PoWER's update() is documented allocation-free
 // once the store has room; the Power rows check it for the whole roll-out.
+#include "dmptk/core/rng.hpp"
 #include "dmptk/learn/cmaes.hpp"
 #include "dmptk/learn/evaluation.hpp"
 #include "dmptk/learn/policy_search.hpp"
 #include "dmptk/learn/power.hpp"
-#include "dmptk/core/rng.hpp"
 
 #include "bench_util.hpp"
 
@@ -149,8 +149,10 @@ PowerOptions power_options(const benchmark::State& state) {
 void BM_power_rollout(benchmark::State& state) {
   const PowerOptions options = power_options(state);
   std::vector<Power> saved;
-  for (int k = 0; k < kRuns; ++k) saved.push_back(power_after(options, kKept - kSpan / 2, 1 + k, kKept + kSpan));
-  Power power = power_after(options, kKept - kSpan / 2, 1, kKept + kSpan);  // reserved, unlike a copy
+  for (int k = 0; k < kRuns; ++k)
+    saved.push_back(power_after(options, kKept - kSpan / 2, 1 + k, kKept + kSpan));
+  Power power =
+      power_after(options, kKept - kSpan / 2, 1, kKept + kSpan);  // reserved, unlike a copy
   long since = 0, untimed_allocs = 0, untimed_faults = 0;
   std::size_t next = 1;
   double kept = 0;
@@ -172,8 +174,11 @@ void BM_power_rollout(benchmark::State& state) {
     ++since;
   }
   const double iterations = static_cast<double>(state.iterations());
-  state.counters["allocs"] = static_cast<double>(allocations() - allocs_before - untimed_allocs) / iterations;
-  state.counters["faults"] = static_cast<double>(dmptk_bench::minor_faults() - faults_before - untimed_faults) / iterations;
+  state.counters["allocs"] =
+      static_cast<double>(allocations() - allocs_before - untimed_allocs) / iterations;
+  state.counters["faults"] =
+      static_cast<double>(dmptk_bench::minor_faults() - faults_before - untimed_faults) /
+      iterations;
   state.counters["kept"] = kept / iterations;
   benchmark::DoNotOptimize(power.mean().data());
 }
@@ -215,10 +220,14 @@ void BM_power_run(benchmark::State& state) {
     untimed_faults += dmptk_bench::minor_faults() - faults_paused;
   }
   const double iterations = static_cast<double>(state.iterations());
-  state.counters["allocs"] = static_cast<double>(allocations() - allocs_before - untimed_allocs) / iterations;
-  state.counters["faults"] = static_cast<double>(dmptk_bench::minor_faults() - faults_before - untimed_faults) / iterations;
-  state.counters["per_rollout"] = benchmark::Counter(static_cast<double>(kKept),
-                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["allocs"] =
+      static_cast<double>(allocations() - allocs_before - untimed_allocs) / iterations;
+  state.counters["faults"] =
+      static_cast<double>(dmptk_bench::minor_faults() - faults_before - untimed_faults) /
+      iterations;
+  state.counters["per_rollout"] =
+      benchmark::Counter(static_cast<double>(kKept), benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_power_run)
     ->Name("Power/run")
@@ -236,7 +245,8 @@ void BM_power_update(benchmark::State& state) {
     power.update();
     benchmark::DoNotOptimize(power.mean().data());
   }
-  state.counters["allocs"] = static_cast<double>(allocations() - before) / static_cast<double>(state.iterations());
+  state.counters["allocs"] =
+      static_cast<double>(allocations() - before) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_power_update)
     ->Name("Part/Power::update")
@@ -264,7 +274,8 @@ BENCHMARK(BM_power_explore)->Name("Part/Power::explore")->Unit(benchmark::kMicro
 // and sigma cannot shrink towards subnormal numbers over millions of iterations.
 void BM_cmaes_rollout(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const Eigen::VectorXd mean = Eigen::VectorXd::Constant(n, 0.5), scale = Eigen::VectorXd::Constant(n, 0.1);
+  const Eigen::VectorXd mean = Eigen::VectorXd::Constant(n, 0.5),
+                        scale = Eigen::VectorXd::Constant(n, 0.1);
   std::uint64_t seed = 1;
   Cmaes cmaes(mean, scale, 1.0, 0, seed);
   const long lambda = cmaes.population();
@@ -289,7 +300,11 @@ void BM_cmaes_rollout(benchmark::State& state) {
   state.counters["lambda"] = static_cast<double>(lambda);
   benchmark::DoNotOptimize(cmaes.mean());
 }
-BENCHMARK(BM_cmaes_rollout)->Name("Cmaes/rollout")->ArgName("n")->Arg(kParams)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_cmaes_rollout)
+    ->Name("Cmaes/rollout")
+    ->ArgName("n")
+    ->Arg(kParams)
+    ->Unit(benchmark::kMicrosecond);
 
 // ask() alone (asking again before a tell() redraws the same candidate): 36 normal
 // draws and the 36 x 36 product B (D z). The rest of a roll-out's cost is the
@@ -299,7 +314,8 @@ void BM_cmaes_ask(benchmark::State& state) {
   Cmaes cmaes(start(), spread(), 1.0, 0, 1);
   const long before = allocations();
   for (auto _ : state) benchmark::DoNotOptimize(cmaes.ask().data());
-  state.counters["allocs"] = static_cast<double>(allocations() - before) / static_cast<double>(state.iterations());
+  state.counters["allocs"] =
+      static_cast<double>(allocations() - before) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_cmaes_ask)->Name("Part/Cmaes::ask")->Unit(benchmark::kMicrosecond);
 
@@ -343,14 +359,16 @@ void BM_search(benchmark::State& state) {
   for (auto _ : state) {
     dmptk::Search::Options so;
     so.max_rollouts = kKept;
-    dmptk::Search search(evaluation, target, dmptk::Goal(1e-12), layout.names(), dmptk::RolloutLog(), so);
+    dmptk::Search search(evaluation, target, dmptk::Goal(1e-12), layout.names(),
+                         dmptk::RolloutLog(), so);
     const dmptk::PolicySearchResult result = dmptk::search_policy(start, layout, search, options);
     benchmark::DoNotOptimize(result.error);
     ++options.seed;
   }
   state.counters["params"] = static_cast<double>(layout.size());
-  state.counters["per_rollout"] = benchmark::Counter(static_cast<double>(kKept),
-                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_rollout"] =
+      benchmark::Counter(static_cast<double>(kKept), benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_search)->Name("Search/power")->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_search)->Name("Search/cmaes")->Arg(1)->Unit(benchmark::kMillisecond);
@@ -359,9 +377,13 @@ BENCHMARK(BM_search)->Name("Search/cmaes")->Arg(1)->Unit(benchmark::kMillisecond
 // the `allocs` counters mean nothing: a Power built in libdmptk allocates its vectors.
 void check_counting() {
   const long before = allocations();
-  { const Power power(start(), spread(), PowerOptions{}, 1); benchmark::DoNotOptimize(&power); }
+  {
+    const Power power(start(), spread(), PowerOptions{}, 1);
+    benchmark::DoNotOptimize(&power);
+  }
   if (allocations() == before) {
-    std::fputs("bench_learner: the counting malloc is not in use; the allocs counters are wrong\n", stderr);
+    std::fputs("bench_learner: the counting malloc is not in use; the allocs counters are wrong\n",
+               stderr);
     std::exit(1);
   }
 }

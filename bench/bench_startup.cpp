@@ -21,30 +21,30 @@
 // swing); track-ball, what `throw-sim --camera 120 --noise 0.005 --outliers 0.05`
 // writes for 200 copies of `throw-sim --plan 3,0` (200 noise draws of one
 // flight). The row marked stdin:file reads a file instead of a pipe.
-#include "dmptk/world/cup.hpp"
 #include "dmptk/core/io.hpp"
 #include "dmptk/core/table_io.hpp"
 #include "dmptk/core/trajectory.hpp"
+#include "dmptk/world/cup.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstdlib>
-#include <cstdio>
-#include <cstring>
 #include <csignal>
-#include <fcntl.h>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <optional>
-#include <poll.h>
-#include <spawn.h>
 #include <stdexcept>
 #include <string>
-#include <sys/resource.h>
 #include <tuple>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 extern char** environ;
@@ -97,7 +97,8 @@ void spawn(benchmark::State& state, const std::vector<std::string>& args) {
     runs.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
   }
   if (!runs.empty()) {
-    std::nth_element(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(runs.size() / 2), runs.end());
+    std::nth_element(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(runs.size() / 2),
+                     runs.end());
     state.counters["p50_ms"] = runs[runs.size() / 2];
   }
 }
@@ -106,12 +107,14 @@ void BM_SpawnTrue(benchmark::State& state) { spawn(state, {"/bin/true"}); }
 void BM_DmpFitHelp(benchmark::State& state) { spawn(state, {bin_dir() + "/dmp-fit", "--help"}); }
 void BM_DmpRunHelp(benchmark::State& state) { spawn(state, {bin_dir() + "/dmp-run", "--help"}); }
 
-void BM_ThrowSimHelp(benchmark::State& state) { spawn(state, {bin_dir() + "/throw-sim", "--help"}); }
+void BM_ThrowSimHelp(benchmark::State& state) {
+  spawn(state, {bin_dir() + "/throw-sim", "--help"});
+}
 
 // --- Pipes ---------------------------------------------------------------------
 
 struct PipeRun {
-  int status = -1;  // exit status, or -1 if the tool could not be started
+  int status = -1;    // exit status, or -1 if the tool could not be started
   double cpu_ms = 0;  // the tool's user + system time
   std::size_t output_bytes = 0;
 };
@@ -119,8 +122,8 @@ struct PipeRun {
 // Runs args with `input` written to its standard input through a pipe and its
 // standard output read from a pipe (kept in *output if given); stderr on /dev/null.
 // With input_file, standard input is that file instead (and `input` is not written).
-PipeRun run_piped(const std::vector<std::string>& args, const std::string& input, std::string* output = nullptr,
-                  const char* input_file = nullptr) {
+PipeRun run_piped(const std::vector<std::string>& args, const std::string& input,
+                  std::string* output = nullptr, const char* input_file = nullptr) {
   PipeRun run;
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -222,10 +225,11 @@ std::string tool_output(const std::vector<std::string>& args, const std::string&
       if (!command.empty()) command += ' ';
       command += a;
     }
-    throw std::runtime_error(
-        run.status < 0 ? "cannot run " + command + " (set DMPTK_BENCH_BIN_DIR): " + std::strerror(errno)
-                       : command + " failed: exit status " + std::to_string(run.status) + ", " +
-                             std::to_string(output.size()) + " bytes of output");
+    throw std::runtime_error(run.status < 0
+                                 ? "cannot run " + command +
+                                       " (set DMPTK_BENCH_BIN_DIR): " + std::strerror(errno)
+                                 : command + " failed: exit status " + std::to_string(run.status) +
+                                       ", " + std::to_string(output.size()) + " bytes of output");
   }
   return output;
 }
@@ -238,8 +242,9 @@ struct Streams {
     const std::string throw_sim = bin_dir() + "/throw-sim";
     throw_csv = repeat(tool_output({throw_sim, "--plan", "3.5,0", "-q"}), throws);
     throw_binary = repeat(tool_output({throw_sim, "--plan", "3.5,0", "-q", "--binary"}), throws);
-    observations = tool_output({throw_sim, "--camera", "120", "--noise", "0.005", "--outliers", "0.05"},
-                               repeat(tool_output({throw_sim, "--plan", "3,0", "-q"}), fits));
+    observations =
+        tool_output({throw_sim, "--camera", "120", "--noise", "0.005", "--outliers", "0.05"},
+                    repeat(tool_output({throw_sim, "--plan", "3,0", "-q"}), fits));
     dmptk::Output swing = dmptk::Output::to_string();
     dmptk::write_table(swing, dmptk::trajectory_to_table(dmptk::cup_swing(dmptk::CupSwing{})));
     swing.flush();
@@ -249,7 +254,7 @@ struct Streams {
 
 const Streams* streams(benchmark::State& state) {
   static std::string error;
-  static const Streams* made = [] () -> const Streams* {
+  static const Streams* made = []() -> const Streams* {
     std::signal(SIGPIPE, SIG_IGN);
     try {
       return new Streams;  // (kept until exit)
@@ -290,8 +295,8 @@ class TempFile {
   std::string path_;
 };
 
-void pipe_bench(benchmark::State& state, const std::vector<std::string>& args, const std::string& input, int tables,
-                bool from_file = false) {
+void pipe_bench(benchmark::State& state, const std::vector<std::string>& args,
+                const std::string& input, int tables, bool from_file = false) {
   std::optional<TempFile> file;
   if (from_file) {
     try {
@@ -316,7 +321,8 @@ void pipe_bench(benchmark::State& state, const std::vector<std::string>& args, c
   }
   if (runs.empty()) return;
   state.counters["cpu_ms"] = cpu / static_cast<double>(runs.size());
-  std::nth_element(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(runs.size() / 2), runs.end());
+  std::nth_element(runs.begin(), runs.begin() + static_cast<std::ptrdiff_t>(runs.size() / 2),
+                   runs.end());
   state.counters["p50_ms"] = runs[runs.size() / 2];
   state.SetItemsProcessed(state.iterations() * tables);
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(input.size()));
@@ -335,22 +341,36 @@ void BM_PipeCup(benchmark::State& state) {
 }
 void BM_PipeTrack(benchmark::State& state) {
   const Streams* s = streams(state);
-  if (s) pipe_bench(state, {bin_dir() + "/track-ball", "--loss", "huber"}, s->observations, s->fits);
+  if (s)
+    pipe_bench(state, {bin_dir() + "/track-ball", "--loss", "huber"}, s->observations, s->fits);
 }
 
 BENCHMARK(BM_SpawnTrue)->Name("Spawn/true")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DmpFitHelp)->Name("Spawn/dmp-fit --help")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DmpRunHelp)->Name("Spawn/dmp-run --help")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ThrowSimHelp)->Name("Spawn/throw-sim --help")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DmpFitHelp)
+    ->Name("Spawn/dmp-fit --help")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DmpRunHelp)
+    ->Name("Spawn/dmp-run --help")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThrowSimHelp)
+    ->Name("Spawn/throw-sim --help")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipeCup)->Name("Pipe/cup-sim x200")->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipeTrack)->Name("Pipe/track-ball x200")->UseRealTime()->Unit(benchmark::kMillisecond);
 [[maybe_unused]] const bool registered = [] {
-  // (the last: standard input a file in the page cache instead of a pipe, to show what the pipe costs)
-  for (const auto& [name, binary, drag, file] : {std::tuple{"Pipe/throw-sim x1000/csv", false, false, false},
-                                                 std::tuple{"Pipe/throw-sim --drag x1000/csv", false, true, false},
-                                                 std::tuple{"Pipe/throw-sim x1000/binary", true, false, false},
-                                                 std::tuple{"Pipe/throw-sim x1000/csv/stdin:file", false, false, true}})
-    benchmark::RegisterBenchmark(name, BM_PipeThrow, binary, drag, file)->UseRealTime()->Unit(benchmark::kMillisecond);
+  // (the last: standard input a file in the page cache instead of a pipe, to show what the pipe
+  // costs)
+  for (const auto& [name, binary, drag, file] :
+       {std::tuple{"Pipe/throw-sim x1000/csv", false, false, false},
+        std::tuple{"Pipe/throw-sim --drag x1000/csv", false, true, false},
+        std::tuple{"Pipe/throw-sim x1000/binary", true, false, false},
+        std::tuple{"Pipe/throw-sim x1000/csv/stdin:file", false, false, true}})
+    benchmark::RegisterBenchmark(name, BM_PipeThrow, binary, drag, file)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
   return true;
 }();
 

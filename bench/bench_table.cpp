@@ -21,6 +21,8 @@
 
 #include "bench_util.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,8 +31,6 @@
 #include <numbers>
 #include <optional>
 #include <string>
-#include <sys/resource.h>
-#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -52,9 +52,8 @@ dmptk::Table make_table() {
     for (Eigen::Index j = 0; j < joint_count; ++j) {
       const double f = 0.05 + 0.037 * static_cast<double>(j);
       const double a = 0.3 + 0.11 * static_cast<double>(j);
-      table.data(i, j + 1) =
-          a * std::sin(2 * pi * f * t + 0.7 * static_cast<double>(j)) - 0.2 + 0.05 * static_cast<double>(j) +
-          2e-5 * rng.normal();
+      table.data(i, j + 1) = a * std::sin(2 * pi * f * t + 0.7 * static_cast<double>(j)) - 0.2 +
+                             0.05 * static_cast<double>(j) + 2e-5 * rng.normal();
     }
   }
   return table;
@@ -86,8 +85,10 @@ const std::string& binary_bytes() {
 // The file lives as long as the process; the page cache holds it after the first read.
 std::string temp_file(const std::string& bytes, const char* suffix) {
   const char* dir = std::getenv("TMPDIR");
-  std::string path = std::string(dir && *dir ? dir : "/tmp") + "/dmptk-bench-" + std::to_string(::getpid()) + suffix;
-  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::string path = std::string(dir && *dir ? dir : "/tmp") + "/dmptk-bench-" +
+                     std::to_string(::getpid()) + suffix;
+  std::ofstream(path, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   return path;
 }
 
@@ -174,8 +175,8 @@ void write_to_string(benchmark::State& state, dmptk::TableFormat format) {
 // write(2) into the page cache, as a tool writing to a pipe or file sees it.
 void write_to_file(benchmark::State& state, dmptk::TableFormat format) {
   const char* dir = std::getenv("TMPDIR");
-  const std::string path =
-      std::string(dir && *dir ? dir : "/tmp") + "/dmptk-bench-out-" + std::to_string(::getpid()) + ".table";
+  const std::string path = std::string(dir && *dir ? dir : "/tmp") + "/dmptk-bench-out-" +
+                           std::to_string(::getpid()) + ".table";
   std::size_t size = 0;
   const long faults = minor_faults();
   for (auto _ : state) {
@@ -195,9 +196,15 @@ void BM_BinaryRead(benchmark::State& state) { read_from_string(state, binary_byt
 void BM_BinaryParse(benchmark::State& state) { read_from_string(state, binary_bytes(), true); }
 void BM_BinaryWrite(benchmark::State& state) { write_to_string(state, dmptk::TableFormat::binary); }
 void BM_CsvWriteFile(benchmark::State& state) { write_to_file(state, dmptk::TableFormat::text); }
-void BM_BinaryWriteFile(benchmark::State& state) { write_to_file(state, dmptk::TableFormat::binary); }
-void BM_CsvReadFile(benchmark::State& state) { read_from_file(state, files().text, text_bytes().size()); }
-void BM_BinaryReadFile(benchmark::State& state) { read_from_file(state, files().binary, binary_bytes().size()); }
+void BM_BinaryWriteFile(benchmark::State& state) {
+  write_to_file(state, dmptk::TableFormat::binary);
+}
+void BM_CsvReadFile(benchmark::State& state) {
+  read_from_file(state, files().text, text_bytes().size());
+}
+void BM_BinaryReadFile(benchmark::State& state) {
+  read_from_file(state, files().binary, binary_bytes().size());
+}
 
 // The floor of any reader: copying the bytes once (from_string's assign does this).
 void BM_MemcpyBinary(benchmark::State& state) {

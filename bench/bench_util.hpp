@@ -17,7 +17,8 @@ inline long minor_faults() {
 
 inline void count_faults(benchmark::State& state, long before) {
   if (state.iterations() > 0)
-    state.counters["faults"] = static_cast<double>(minor_faults() - before) / static_cast<double>(state.iterations());
+    state.counters["faults"] =
+        static_cast<double>(minor_faults() - before) / static_cast<double>(state.iterations());
 }
 
 }  // namespace dmptk_bench

@@ -5,25 +5,28 @@
 //
 // A roll-out is measured as a user means it:
 //   Throw/simulate/...  simulate_throw of the planned 3.5 m throw (throw-sim --plan 3.5,0 on the
-//                       shipped PA-10: 0.5 s, 251 samples, 3 joints, yd/ydd columns), already parsed
+//                       shipped PA-10: 0.5 s, 251 samples, 3 joints, yd/ydd columns), already
+//                       parsed
 //   Throw/parse+simulate/...  the tool's per-table work: read_table of the table's bytes (one of a
-//                       stream of copies in one Input, as throw-sim reads a pipe), trajectory_from_table,
-//                       simulate_throw; "+row" also formats the 15-number outcome row into memory
-//   Cup/swing_1.6s      simulate_cup of the demonstration swing (cup_swing with the default CupSwing)
-//   Track/throw3m/...   fit_ballistic of 120 Hz observations of a planned 3 m throw (observe_flight:
-//                       5 mm noise, 5 % outliers, seed 1, exactly what throw-sim --camera 120 --noise
-//                       0.005 --outliers 0.05 writes), Huber, Cauchy, and the drag model
+//                       stream of copies in one Input, as throw-sim reads a pipe),
+//                       trajectory_from_table, simulate_throw; "+row" also formats the 15-number
+//                       outcome row into memory
+//   Cup/swing_1.6s      simulate_cup of the demonstration swing (cup_swing with the default
+//   CupSwing) Track/throw3m/...   fit_ballistic of 120 Hz observations of a planned 3 m throw
+//   (observe_flight:
+//                       5 mm noise, 5 % outliers, seed 1, exactly what throw-sim --camera 120
+//                       --noise 0.005 --outliers 0.05 writes), Huber, Cauchy, and the drag model
 // Part/... and Flight/... break the throw down (kinematics, flight) for profiling.
+#include "dmptk/core/rng.hpp"
+#include "dmptk/core/table_io.hpp"
+#include "dmptk/core/trajectory.hpp"
 #include "dmptk/world/ballistics.hpp"
 #include "dmptk/world/camera.hpp"
 #include "dmptk/world/cup.hpp"
 #include "dmptk/world/kinematics.hpp"
-#include "dmptk/core/rng.hpp"
-#include "dmptk/core/table_io.hpp"
 #include "dmptk/world/throw_plan.hpp"
 #include "dmptk/world/throwing.hpp"
 #include "dmptk/world/tracking.hpp"
-#include "dmptk/core/trajectory.hpp"
 
 #include "bench_util.hpp"
 
@@ -56,10 +59,11 @@ std::string to_bytes(const dmptk::Table& table, dmptk::TableFormat format) {
   return out.str();
 }
 
-// The shipped PA-10 and planned throws, as throw-sim sets them up (posture 0, default plan options).
+// The shipped PA-10 and planned throws, as throw-sim sets them up (posture 0, default plan
+// options).
 struct ThrowWorld {
   dmptk::Chain chain;
-  dmptk::ThrowOptions world;  // no drag
+  dmptk::ThrowOptions world;    // no drag
   dmptk::PlannedThrow throw35;  // --plan 3.5,0
   std::string csv, binary;      // its table as throw-sim --plan writes it (less the note line)
 
@@ -131,7 +135,8 @@ void BM_ThrowSimulate(benchmark::State& state, bool drag) {
   const ThrowWorld& w = throw_world();
   const dmptk::ThrowOptions o = throw_options(drag);
   const long faults = dmptk_bench::minor_faults();
-  for (auto _ : state) benchmark::DoNotOptimize(dmptk::simulate_throw(w.chain, w.throw35.trajectory, o));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(dmptk::simulate_throw(w.chain, w.throw35.trajectory, o));
   dmptk_bench::count_faults(state, faults);
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(std::to_string(w.throw35.trajectory.samples()) + " samples, " + drag_label(drag));
@@ -159,13 +164,15 @@ void BM_ThrowParse(benchmark::State& state, bool binary) {
     benchmark::DoNotOptimize(dmptk::trajectory_from_table(table));
   }
   state.SetItemsProcessed(state.iterations());
-  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>((binary ? w.binary : w.csv).size()));
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<std::int64_t>((binary ? w.binary : w.csv).size()));
 }
 
 // Columns and row of throw-sim's outcome (tools/throw-sim.cpp).
 const std::vector<std::string> throw_outcome_columns = {
-    "landed",    "x",         "y",         "angle",      "t_flight",   "t_land",         "t_release",     "release.x",
-    "release.y", "release.z", "release.vx", "release.vy", "release.vz", "limit_position", "limit_velocity"};
+    "landed",     "x",          "y",          "angle",          "t_flight",
+    "t_land",     "t_release",  "release.x",  "release.y",      "release.z",
+    "release.vx", "release.vy", "release.vz", "limit_position", "limit_velocity"};
 
 void BM_ThrowParseSimulate(benchmark::State& state, bool binary, bool drag, bool row) {
   const ThrowWorld& w = throw_world();
@@ -188,14 +195,26 @@ void BM_ThrowParseSimulate(benchmark::State& state, bool binary, bool drag, bool
   for (auto _ : state) {
     dmptk::Table table = stream.next(state);
     table.expect_kind("trajectory");
-    const dmptk::ThrowOutcome r = dmptk::simulate_throw(w.chain, dmptk::trajectory_from_table(table), o);
+    const dmptk::ThrowOutcome r =
+        dmptk::simulate_throw(w.chain, dmptk::trajectory_from_table(table), o);
     benchmark::DoNotOptimize(r);
     if (row) {
       const Vector3d& p = r.release_position;
       const Vector3d& v = r.release_velocity;
-      const double values[] = {r.landed ? 1.0 : 0.0, r.crossing.position.x(), r.crossing.position.y(),
-                               r.crossing.angle, r.crossing.time, r.release_time + r.crossing.time,
-                               r.release_time, p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), r.limit_position,
+      const double values[] = {r.landed ? 1.0 : 0.0,
+                               r.crossing.position.x(),
+                               r.crossing.position.y(),
+                               r.crossing.angle,
+                               r.crossing.time,
+                               r.release_time + r.crossing.time,
+                               r.release_time,
+                               p.x(),
+                               p.y(),
+                               p.z(),
+                               v.x(),
+                               v.y(),
+                               v.z(),
+                               r.limit_position,
                                r.limit_velocity};
       rows->write_row(values);
       out->flush();
@@ -210,8 +229,9 @@ void BM_ThrowParseSimulate(benchmark::State& state, bool binary, bool drag, bool
   }
   dmptk_bench::count_faults(state, faults + stream.refill_faults() + untimed_faults);
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(std::string(binary ? "binary" : "CSV") + " " + std::to_string((binary ? w.binary : w.csv).size()) +
-                 " bytes, " + drag_label(drag));
+  state.SetLabel(std::string(binary ? "binary" : "CSV") + " " +
+                 std::to_string((binary ? w.binary : w.csv).size()) + " bytes, " +
+                 drag_label(drag));
 }
 
 // Parts of the throw: the kinematics at the release, and the flight.
@@ -234,15 +254,21 @@ void BM_ThrowFlight(benchmark::State& state, bool drag, double step_ms) {
   dmptk::ThrowOptions o = throw_options(drag);
   if (step_ms > 0) o.flight.step = step_ms * 1e-3;
   const dmptk::ThrowOutcome& r = w.throw35.outcome;
-  for (auto _ : state) benchmark::DoNotOptimize(dmptk::plane_crossing(r.release_position, r.release_velocity, o.flight));
-  const dmptk::PlaneCrossing c = dmptk::plane_crossing(r.release_position, r.release_velocity, o.flight);
-  std::string label = "flight " + std::to_string(c.time).substr(0, 5) + " s, " + drag_label(drag, o.flight.step);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        dmptk::plane_crossing(r.release_position, r.release_velocity, o.flight));
+  const dmptk::PlaneCrossing c =
+      dmptk::plane_crossing(r.release_position, r.release_velocity, o.flight);
+  std::string label =
+      "flight " + std::to_string(c.time).substr(0, 5) + " s, " + drag_label(drag, o.flight.step);
   if (drag) {
     dmptk::FlightOptions fine = o.flight;
     fine.step = 1e-5;
-    const dmptk::PlaneCrossing reference = dmptk::plane_crossing(r.release_position, r.release_velocity, fine);
+    const dmptk::PlaneCrossing reference =
+        dmptk::plane_crossing(r.release_position, r.release_velocity, fine);
     char error[64];
-    std::snprintf(error, sizeof error, ", landing error %.2g m", (c.position - reference.position).norm());
+    std::snprintf(error, sizeof error, ", landing error %.2g m",
+                  (c.position - reference.position).norm());
     label += error;
   }
   state.SetLabel(label);
@@ -267,15 +293,16 @@ struct TrackScene {
   explicit TrackScene(bool drag) {
     const ThrowWorld& w = throw_world();
     const dmptk::ThrowOptions o = throw_options(drag);
-    const dmptk::PlannedThrow planned = dmptk::plan_throw(w.chain, o, {3, 0}, std::nullopt, dmptk::ThrowPlanOptions{});
+    const dmptk::PlannedThrow planned =
+        dmptk::plan_throw(w.chain, o, {3, 0}, std::nullopt, dmptk::ThrowPlanOptions{});
     const dmptk::ThrowOutcome& r = planned.outcome;
     dmptk::CameraOptions camera;
     camera.rate = 120;
     camera.noise = 0.005;
     camera.outliers = 0.05;
     dmptk::Rng rng(1);
-    seen = dmptk::observe_flight(r.release_position, r.release_velocity, r.release_time, r.crossing.time, o.flight,
-                                 camera, rng);
+    seen = dmptk::observe_flight(r.release_position, r.release_velocity, r.release_time,
+                                 r.crossing.time, o.flight, camera, rng);
     csv = to_bytes(dmptk::observations_to_table(seen, camera.rate), dmptk::TableFormat::text);
   }
 };
@@ -293,10 +320,12 @@ void BM_TrackThrow(benchmark::State& state, dmptk::RobustLoss loss, bool drag, d
   if (step_ms > 0) o.step = step_ms * 1e-3;
   const TrackScene& scene = track_scene(o.drag);
   const long faults = dmptk_bench::minor_faults();
-  for (auto _ : state) benchmark::DoNotOptimize(dmptk::fit_ballistic(scene.seen.t, scene.seen.xyz, o));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(dmptk::fit_ballistic(scene.seen.t, scene.seen.xyz, o));
   dmptk_bench::count_faults(state, faults);
   state.SetItemsProcessed(state.iterations());
-  std::string label = std::to_string(scene.seen.t.size()) + " observations, loss " + dmptk::to_string(o.loss);
+  std::string label =
+      std::to_string(scene.seen.t.size()) + " observations, loss " + dmptk::to_string(o.loss);
   if (o.drag) {
     char text[48];
     std::snprintf(text, sizeof text, ", drag model, RK4 %g ms", o.step * 1e3);
@@ -310,8 +339,8 @@ void BM_TrackThrow(benchmark::State& state, dmptk::RobustLoss loss, bool drag, d
     }();
     const dmptk::BallisticFit fit = dmptk::fit_ballistic(scene.seen.t, scene.seen.xyz, o);
     char text[96];
-    std::snprintf(text, sizeof text, "; vs 1 ms: p0 %.1g m, v0 %.1g m/s", (fit.p0 - reference.p0).norm(),
-                  (fit.v0 - reference.v0).norm());
+    std::snprintf(text, sizeof text, "; vs 1 ms: p0 %.1g m, v0 %.1g m/s",
+                  (fit.p0 - reference.p0).norm(), (fit.v0 - reference.v0).norm());
     label += text;
   }
   state.SetLabel(label);
@@ -339,7 +368,8 @@ void BM_DragResiduals(benchmark::State& state, bool one_pass) {
     for (Eigen::Index i = 0; i < n; ++i) {
       Vector3d at, vel;
       if (one_pass) {
-        flight_state(p, v, (t[i] - start.t0) - (i > 0 ? t[i - 1] - start.t0 : 0.0), flight, at, vel);
+        flight_state(p, v, (t[i] - start.t0) - (i > 0 ? t[i - 1] - start.t0 : 0.0), flight, at,
+                     vel);
         p = at;
         v = vel;
       } else {
@@ -364,12 +394,15 @@ void BM_TrackParseFit(benchmark::State& state, dmptk::RobustLoss loss) {
     const dmptk::Table table = stream.next(state);
     table.expect_kind("observations");
     Eigen::MatrixXd xyz(table.rows(), 3);
-    for (int k = 0; k < 3; ++k) xyz.col(k) = table.data.col(table.require_column(std::string(1, "xyz"[k])));
-    const dmptk::BallisticFit fit = dmptk::fit_ballistic(table.data.col(table.require_column("t")), xyz, o);
+    for (int k = 0; k < 3; ++k)
+      xyz.col(k) = table.data.col(table.require_column(std::string(1, "xyz"[k])));
+    const dmptk::BallisticFit fit =
+        dmptk::fit_ballistic(table.data.col(table.require_column("t")), xyz, o);
     benchmark::DoNotOptimize(dmptk::plane_crossing(fit.p0, fit.v0, flight));
   }
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel("CSV " + std::to_string(scene.csv.size()) + " bytes, loss " + dmptk::to_string(o.loss));
+  state.SetLabel("CSV " + std::to_string(scene.csv.size()) + " bytes, loss " +
+                 dmptk::to_string(o.loss));
 }
 
 // The first tracker benchmark: a hand-made 3 m throw (106 observations).
@@ -384,7 +417,8 @@ void BM_BallisticFit(benchmark::State& state, dmptk::RobustLoss loss) {
     Vector3d p, v;
     t[i] = i / 120.0;
     dmptk::flight_state(p0, v0, t[i], dmptk::FlightOptions{}, p, v);
-    for (int k = 0; k < 3; ++k) p[k] += 0.005 * rng.normal() + (rng.uniform() < 0.05 ? rng.uniform() - 0.5 : 0);
+    for (int k = 0; k < 3; ++k)
+      p[k] += 0.005 * rng.normal() + (rng.uniform() < 0.05 ? rng.uniform() - 0.5 : 0);
     xyz.row(i) = p.transpose();
   }
   dmptk::TrackOptions o;
@@ -405,20 +439,23 @@ void BM_CupDemo(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(dmptk::simulate_cup(swing.t, x, z, world));
   dmptk_bench::count_faults(state, faults);
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(std::to_string(swing.samples()) + " samples, step " + std::to_string(world.step).substr(0, 6) + " s");
+  state.SetLabel(std::to_string(swing.samples()) + " samples, step " +
+                 std::to_string(world.step).substr(0, 6) + " s");
 }
 
 // cup-sim's per-table work: read_table of the swing's CSV, the columns, simulate_cup.
 void BM_CupParseSimulate(benchmark::State& state) {
-  const std::string csv =
-      to_bytes(dmptk::trajectory_to_table(dmptk::cup_swing(dmptk::CupSwing{})), dmptk::TableFormat::text);
+  const std::string csv = to_bytes(dmptk::trajectory_to_table(dmptk::cup_swing(dmptk::CupSwing{})),
+                                   dmptk::TableFormat::text);
   const dmptk::CupWorld world;
   TableStream stream(csv);
   for (auto _ : state) {
     const dmptk::Table table = stream.next(state);
     table.expect_kind("trajectory");
-    const Eigen::Index ct = table.require_column("t"), cx = table.require_column("x"), cz = table.require_column("z");
-    benchmark::DoNotOptimize(dmptk::simulate_cup(table.data.col(ct), table.data.col(cx), table.data.col(cz), world));
+    const Eigen::Index ct = table.require_column("t"), cx = table.require_column("x"),
+                       cz = table.require_column("z");
+    benchmark::DoNotOptimize(
+        dmptk::simulate_cup(table.data.col(ct), table.data.col(cx), table.data.col(cz), world));
   }
   state.SetItemsProcessed(state.iterations());
   state.SetLabel("CSV " + std::to_string(csv.size()) + " bytes");
@@ -450,11 +487,17 @@ void BM_CupSwing(benchmark::State& state) {
   RegisterBenchmark("Throw/simulate/drag:0", BM_ThrowSimulate, false)->Unit(us);
   RegisterBenchmark("Throw/simulate/drag:1", BM_ThrowSimulate, true)->Unit(us);
   RegisterBenchmark("Throw/simulate/drag:0/yd:smoothed", BM_ThrowSimulateSmoothed)->Unit(us);
-  RegisterBenchmark("Throw/parse+simulate/csv/drag:0", BM_ThrowParseSimulate, false, false, false)->Unit(us);
-  RegisterBenchmark("Throw/parse+simulate/csv/drag:1", BM_ThrowParseSimulate, false, true, false)->Unit(us);
-  RegisterBenchmark("Throw/parse+simulate/binary/drag:0", BM_ThrowParseSimulate, true, false, false)->Unit(us);
-  RegisterBenchmark("Throw/parse+simulate/binary/drag:1", BM_ThrowParseSimulate, true, true, false)->Unit(us);
-  RegisterBenchmark("Throw/parse+simulate+row/csv/drag:0", BM_ThrowParseSimulate, false, false, true)->Unit(us);
+  RegisterBenchmark("Throw/parse+simulate/csv/drag:0", BM_ThrowParseSimulate, false, false, false)
+      ->Unit(us);
+  RegisterBenchmark("Throw/parse+simulate/csv/drag:1", BM_ThrowParseSimulate, false, true, false)
+      ->Unit(us);
+  RegisterBenchmark("Throw/parse+simulate/binary/drag:0", BM_ThrowParseSimulate, true, false, false)
+      ->Unit(us);
+  RegisterBenchmark("Throw/parse+simulate/binary/drag:1", BM_ThrowParseSimulate, true, true, false)
+      ->Unit(us);
+  RegisterBenchmark("Throw/parse+simulate+row/csv/drag:0", BM_ThrowParseSimulate, false, false,
+                    true)
+      ->Unit(us);
   RegisterBenchmark("Throw/parse/csv", BM_ThrowParse, false)->Unit(us);
   RegisterBenchmark("Throw/parse/binary", BM_ThrowParse, true)->Unit(us);
   RegisterBenchmark("Part/Chain::forward", BM_Forward);
@@ -468,10 +511,16 @@ void BM_CupSwing(benchmark::State& state) {
   RegisterBenchmark("Flight/crossing/1", BM_FlightCrossing, true)->Unit(us);
   RegisterBenchmark("Track/throw3m/none", BM_TrackThrow, RobustLoss::none, false, 0.0)->Unit(us);
   RegisterBenchmark("Track/throw3m/huber", BM_TrackThrow, RobustLoss::huber, false, 0.0)->Unit(us);
-  RegisterBenchmark("Track/throw3m/cauchy", BM_TrackThrow, RobustLoss::cauchy, false, 0.0)->Unit(us);
-  RegisterBenchmark("Track/throw3m/huber/drag", BM_TrackThrow, RobustLoss::huber, true, 0.0)->Unit(ms);
-  RegisterBenchmark("Track/throw3m/huber/drag/step:5ms", BM_TrackThrow, RobustLoss::huber, true, 5.0)->Unit(ms);
-  RegisterBenchmark("Track/throw3m/huber/drag/step:10ms", BM_TrackThrow, RobustLoss::huber, true, 10.0)->Unit(ms);
+  RegisterBenchmark("Track/throw3m/cauchy", BM_TrackThrow, RobustLoss::cauchy, false, 0.0)
+      ->Unit(us);
+  RegisterBenchmark("Track/throw3m/huber/drag", BM_TrackThrow, RobustLoss::huber, true, 0.0)
+      ->Unit(ms);
+  RegisterBenchmark("Track/throw3m/huber/drag/step:5ms", BM_TrackThrow, RobustLoss::huber, true,
+                    5.0)
+      ->Unit(ms);
+  RegisterBenchmark("Track/throw3m/huber/drag/step:10ms", BM_TrackThrow, RobustLoss::huber, true,
+                    10.0)
+      ->Unit(ms);
   RegisterBenchmark("Track/parse+fit/csv/huber", BM_TrackParseFit, RobustLoss::huber)->Unit(us);
   RegisterBenchmark("Part/drag_residuals/per_observation", BM_DragResiduals, false)->Unit(us);
   RegisterBenchmark("Part/drag_residuals/one_pass", BM_DragResiduals, true)->Unit(us);

@@ -11,22 +11,26 @@ install(DIRECTORY libcore/include/dmptk world/include/dmptk DESTINATION include)
 install(EXPORT dmptkTargets NAMESPACE dmptk:: DESTINATION lib/cmake/dmptk)
 configure_package_config_file(cmake/dmptkConfig.cmake.in ${PROJECT_BINARY_DIR}/dmptkConfig.cmake
                               INSTALL_DESTINATION lib/cmake/dmptk)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/dmptkConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/dmptkConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/dmptkConfig.cmake ${PROJECT_BINARY_DIR}/dmptkConfigVersion.cmake
         DESTINATION lib/cmake/dmptk)
 # pkg-config: the prefix is substituted at install time (make install PREFIX=...).
 install(CODE "
   set(PROJECT_VERSION ${PROJECT_VERSION})
   foreach(pc dmptk dmptk-world)
-    configure_file(${PROJECT_SOURCE_DIR}/cmake/\${pc}.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/\${pc}.pc @ONLY)
-    file(INSTALL ${PROJECT_BINARY_DIR}/pkgconfig/\${pc}.pc DESTINATION \${CMAKE_INSTALL_PREFIX}/lib/pkgconfig)
+    configure_file(${PROJECT_SOURCE_DIR}/cmake/\${pc}.pc.in
+                   ${PROJECT_BINARY_DIR}/pkgconfig/\${pc}.pc @ONLY)
+    file(INSTALL ${PROJECT_BINARY_DIR}/pkgconfig/\${pc}.pc
+         DESTINATION \${CMAKE_INSTALL_PREFIX}/lib/pkgconfig)
   endforeach()")
 install(DIRECTORY man/ DESTINATION share/man FILES_MATCHING PATTERN "*.[157]")
 install(DIRECTORY data/ DESTINATION share/dmptk PATTERN cache EXCLUDE)
 install(DIRECTORY share/experiments DESTINATION share/dmptk PATTERN results EXCLUDE)
 if(EXISTS ${PROJECT_SOURCE_DIR}/share/completion/dmptk.bash)
   foreach(tool ${DMPTK_TOOLS})
-    install(FILES share/completion/dmptk.bash DESTINATION share/bash-completion/completions RENAME ${tool})
+    install(FILES share/completion/dmptk.bash DESTINATION share/bash-completion/completions
+            RENAME ${tool})
   endforeach()
 endif()
 install(FILES README.md DESTINATION share/doc/dmptk)
@@ -35,7 +39,8 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME dmptk)
 set(CPACK_PACKAGE_VENDOR dmptk)
 set(CPACK_PACKAGE_CONTACT "dmptk developers <dmptk@localhost>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "robot skills from previous experience: DMPs, generalization, learning on the manifold, PoWER")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "robot skills from previous experience: DMPs, generalization, learning on the manifold, PoWER")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

@@ -6,4 +6,5 @@ foreach(name fuzz_table_text fuzz_table_binary fuzz_db_index fuzz_urdf fuzz_outc
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
-add_custom_target(fuzz_targets DEPENDS fuzz_table_text fuzz_table_binary fuzz_db_index fuzz_urdf fuzz_outcome)
+add_custom_target(fuzz_targets DEPENDS
+  fuzz_table_text fuzz_table_binary fuzz_db_index fuzz_urdf fuzz_outcome)

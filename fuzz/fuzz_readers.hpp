@@ -5,12 +5,12 @@
 // is a finding.
 #pragma once
 
-#include "dmptk/generalize/database.hpp"
-#include "dmptk/learn/environment.hpp"
 #include "dmptk/core/error.hpp"
 #include "dmptk/core/io.hpp"
-#include "dmptk/world/kinematics.hpp"
 #include "dmptk/core/table_io.hpp"
+#include "dmptk/generalize/database.hpp"
+#include "dmptk/learn/environment.hpp"
+#include "dmptk/world/kinematics.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -65,7 +65,10 @@ inline void db_index(std::string_view data) {
   if (fd < 0) throw std::runtime_error("cannot write " + path);
   for (std::size_t done = 0; done < data.size();) {
     const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n <= 0) { ::close(fd); throw std::runtime_error("cannot write " + path); }
+    if (n <= 0) {
+      ::close(fd);
+      throw std::runtime_error("cannot write " + path);
+    }
     done += static_cast<std::size_t>(n);
   }
   ::close(fd);
@@ -73,7 +76,9 @@ inline void db_index(std::string_view data) {
 }
 
 // fuzz_urdf: the input as a URDF document.
-inline void urdf(std::string_view data) { (void)dmptk::Chain::from_urdf(std::string(data), "fuzz"); }
+inline void urdf(std::string_view data) {
+  (void)dmptk::Chain::from_urdf(std::string(data), "fuzz");
+}
 
 // fuzz_outcome: the input as an environment's answers, fed line by line
 // (split at '\n', without it) until the parser rejects a line.
@@ -81,7 +86,8 @@ inline void outcome(std::string_view data) {
   dmptk::OutcomeParser parser;
   for (std::size_t start = 0; start <= data.size();) {
     const std::size_t nl = data.find('\n', start);
-    const std::string_view line = data.substr(start, nl == std::string_view::npos ? std::string_view::npos : nl - start);
+    const std::string_view line =
+        data.substr(start, nl == std::string_view::npos ? std::string_view::npos : nl - start);
     if (parser.line(line)) {
       // A completed row must have as many values as the header has columns.
       if (parser.row().size() != static_cast<Eigen::Index>(parser.columns().size())) std::abort();
@@ -94,11 +100,10 @@ inline void outcome(std::string_view data) {
 }  // namespace dmptk_fuzz
 
 // One libFuzzer entry point calling `fn`; only dmptk::Error is caught.
-#define DMPTK_FUZZ_TARGET(fn)                                                  \
-  extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {    \
-    try {                                                                      \
+#define DMPTK_FUZZ_TARGET(fn)                                                      \
+  extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {        \
+    try {                                                                          \
       dmptk_fuzz::fn(std::string_view(reinterpret_cast<const char*>(data), size)); \
-    } catch (const dmptk::Error&) {                                            \
-    }                                                                          \
-    return 0;                                                                  \
+    } catch (const dmptk::Error&) {}                                               \
+    return 0;                                                                      \
   }

@@ -2,9 +2,9 @@
 // (t,x,z) in, one outcome row per trajectory out; --plan writes the paper's
 // two demonstration swings instead.
 #include "common/cli.hpp"
+#include "dmptk/core/table_io.hpp"
 #include "dmptk/world/cup.hpp"
 #include "dmptk/world/outcome.hpp"
-#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 
@@ -48,25 +48,32 @@ int main(int argc, char** argv) {
     int plan = -1;
     TableFormat format = TableFormat::text;
     enum { restitution = 256, step, trace, plan_opt, binary };
-    const option longs[] = {
-        {"rope", required_argument, nullptr, 'L'},          {"restitution", required_argument, nullptr, restitution},
-        {"step", required_argument, nullptr, step},         {"trace", required_argument, nullptr, trace},
-        {"plan", required_argument, nullptr, plan_opt},     {"output", required_argument, nullptr, 'o'},
-        {"binary", no_argument, nullptr, binary},           {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},                {"version", no_argument, nullptr, 'V'},
-        {nullptr, 0, nullptr, 0}};
+    const option longs[] = {{"rope", required_argument, nullptr, 'L'},
+                            {"restitution", required_argument, nullptr, restitution},
+                            {"step", required_argument, nullptr, step},
+                            {"trace", required_argument, nullptr, trace},
+                            {"plan", required_argument, nullptr, plan_opt},
+                            {"output", required_argument, nullptr, 'o'},
+                            {"binary", no_argument, nullptr, binary},
+                            {"quiet", no_argument, nullptr, 'q'},
+                            {"help", no_argument, nullptr, 'h'},
+                            {"version", no_argument, nullptr, 'V'},
+                            {nullptr, 0, nullptr, 0}};
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":L:o:qhV", longs, nullptr)) != -1;) {
       switch (c) {
         case 'L': world.rope = cli::parse_positive("--rope", optarg); break;
-        case restitution: world.restitution = cli::parse_probability("--restitution", optarg); break;
+        case restitution:
+          world.restitution = cli::parse_probability("--restitution", optarg);
+          break;
         case step:
           world.step = cli::parse_positive("--step", optarg);
           if (world.step > 0.01) throw_usage("--step must be at most 0.01 s");
           break;
         case trace:
           trace_path = cli::output_path(optarg, "--trace");
-          if (trace_path == "-") throw_usage("--trace needs a file: the outcome rows go to standard output");
+          if (trace_path == "-")
+            throw_usage("--trace needs a file: the outcome rows go to standard output");
           break;
         case plan_opt: plan = cli::parse_choice("--plan", optarg, {"short", "long"}); break;
         case 'o': output = cli::output_path(optarg); break;
@@ -80,12 +87,14 @@ int main(int argc, char** argv) {
     if (!trace_path.empty() && trace_path == output)
       throw_usage("--trace and -o name the same file");
     if (plan >= 0) {
-      if (optind < argc || !trace_path.empty()) throw_usage("--plan reads no input; it does not go with a FILE or --trace");
+      if (optind < argc || !trace_path.empty())
+        throw_usage("--plan reads no input; it does not go with a FILE or --trace");
       CupSwing swing;
       swing.back = plan == 0 ? cup_swing_short : cup_swing_long;
       Table table = trajectory_to_table(cup_swing(swing));
       table.notes.push_back(std::string("the ") + (plan == 0 ? "short" : "long") +
-                            " demonstration swing of cup-sim(1): back " + format_number(swing.back) + " m");
+                            " demonstration swing of cup-sim(1): back " +
+                            format_number(swing.back) + " m");
       Output out = Output::open(output);
       write_table(out, table, format);
       out.commit();
@@ -116,8 +125,8 @@ int main(int argc, char** argv) {
         tr.columns = {"t", "cup.x", "cup.z", "ball.x", "ball.z"};
         tr.data.resize(static_cast<Eigen::Index>(path.size()), 5);
         for (std::size_t i = 0; i < path.size(); ++i)
-          tr.data.row(static_cast<Eigen::Index>(i)) << path[i].t, path[i].cup.x(), path[i].cup.y(), path[i].ball.x(),
-              path[i].ball.y();
+          tr.data.row(static_cast<Eigen::Index>(i)) << path[i].t, path[i].cup.x(), path[i].cup.y(),
+              path[i].ball.x(), path[i].ball.y();
         write_table(*trace_out, tr);
       }
       ++count;

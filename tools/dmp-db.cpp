@@ -1,7 +1,7 @@
 // dmp-db: the example database (doc/design.md §6): init, add, list, check, rm.
 #include "common/cli.hpp"
-#include "dmptk/generalize/database.hpp"
 #include "dmptk/core/table_io.hpp"
+#include "dmptk/generalize/database.hpp"
 
 #include <getopt.h>
 
@@ -41,13 +41,17 @@ int main(int argc, char** argv) {
     using namespace dmptk;
     std::string query, output = "-";
     bool quiet = false, query_given = false;
-    const option longs[] = {{"query", required_argument, nullptr, 'Q'}, {"output", required_argument, nullptr, 'o'},
-                            {"quiet", no_argument, nullptr, 'q'},       {"help", no_argument, nullptr, 'h'},
-                            {"version", no_argument, nullptr, 'V'},     {nullptr, 0, nullptr, 0}};
+    const option longs[] = {
+        {"query", required_argument, nullptr, 'Q'}, {"output", required_argument, nullptr, 'o'},
+        {"quiet", no_argument, nullptr, 'q'},       {"help", no_argument, nullptr, 'h'},
+        {"version", no_argument, nullptr, 'V'},     {nullptr, 0, nullptr, 0}};
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":Q:o:qhV", longs, nullptr)) != -1;) {
       switch (c) {
-        case 'Q': query = optarg; query_given = true; break;
+        case 'Q':
+          query = optarg;
+          query_given = true;
+          break;
         case 'o': output = cli::output_path(optarg); break;
         case 'q': quiet = true; break;
         case 'h': std::fputs(help, stdout); return 0;
@@ -58,7 +62,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + optind, argv + argc);
     if (args.empty()) throw_usage("no command (init, add, list, check or rm)");
     const std::string command = args[0];
-    if (command != "init" && command != "add" && command != "list" && command != "check" && command != "rm")
+    if (command != "init" && command != "add" && command != "list" && command != "check" &&
+        command != "rm")
       throw_usage("unknown command '" + command + "' (init, add, list, check or rm)");
     if (args.size() < 2) throw_usage(command + " needs the database directory");
     const std::string& dir = args[1];
@@ -82,7 +87,10 @@ int main(int argc, char** argv) {
       Database::require(dir);  // before reading a table that may never come
       Input in = Input::open(extra ? args[2] : "-");
       const Table table = read_one_table(in);
-      const long id = Database::add(dir, Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())), table);
+      const long id = Database::add(dir,
+                                    Eigen::Map<const Eigen::VectorXd>(
+                                        values.data(), static_cast<Eigen::Index>(values.size())),
+                                    table);
       std::printf("%ld\n", id);
     } else if (command == "list") {
       needs_query(false);
@@ -101,14 +109,15 @@ int main(int argc, char** argv) {
         const DatabaseIndex index = Database::read_index(dir);
         std::string names;
         for (const auto& n : index.query_names) names += (names.empty() ? "" : ",") + n;
-        std::fprintf(stderr, "dmp-db: %s: consistent, %zu examples, query %s\n", dir.c_str(), index.ids.size(),
-                     names.c_str());
+        std::fprintf(stderr, "dmp-db: %s: consistent, %zu examples, query %s\n", dir.c_str(),
+                     index.ids.size(), names.c_str());
       }
     } else {  // rm
       needs_query(false);
       if (extra == 0) throw_usage("rm needs the ids of the examples to remove");
       std::vector<long> ids;
-      for (std::size_t i = 2; i < args.size(); ++i) ids.push_back(cli::parse_int("rm: an id", args[i], 1, 2000000000));
+      for (std::size_t i = 2; i < args.size(); ++i)
+        ids.push_back(cli::parse_int("rm: an id", args[i], 1, 2000000000));
       Database::remove(dir, ids);
     }
     return 0;

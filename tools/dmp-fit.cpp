@@ -1,7 +1,7 @@
 // dmp-fit: a demonstration (trajectory table) -> one dmp row (paper eqs. (1)-(4)).
 #include "common/cli.hpp"
-#include "dmptk/dmp/fit.hpp"
 #include "dmptk/core/table_io.hpp"
+#include "dmptk/dmp/fit.hpp"
 
 #include <getopt.h>
 
@@ -32,14 +32,17 @@ Velocity (yd.<dof>) and acceleration (ydd.<dof>) columns are used when present.
 See dmp-fit(1) and dmptk-table(5).
 )";
 
-void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::string& origin, const char* against) {
+void report(const dmptk::Dmp& dmp, const dmptk::Trajectory& demo, const std::string& origin,
+            const char* against) {
   const dmptk::FitReport r = dmptk::reproduction_error(dmp, demo);
-  std::fprintf(stderr, "dmp-fit: %s: reproduction error%s%s (%s, %d basis)\n", origin.c_str(), *against ? " against " : "", against,
-               dmp.extra_metadata.front().second.c_str(), dmp.basis_size());
+  std::fprintf(stderr, "dmp-fit: %s: reproduction error%s%s (%s, %d basis)\n", origin.c_str(),
+               *against ? " against " : "", against, dmp.extra_metadata.front().second.c_str(),
+               dmp.basis_size());
   std::fprintf(stderr, "  %-12s %12s %12s %12s %10s\n", "dof", "range", "rms", "max", "rms/range");
   for (int d = 0; d < dmp.dof_count(); ++d)
-    std::fprintf(stderr, "  %-12s %12.6g %12.6g %12.6g %9.4f%%\n", dmp.dofs[static_cast<std::size_t>(d)].c_str(),
-                 r.range[d], r.rms[d], r.max_abs[d], r.range[d] > 0 ? 100 * r.rms[d] / r.range[d] : 0.0);
+    std::fprintf(stderr, "  %-12s %12.6g %12.6g %12.6g %9.4f%%\n",
+                 dmp.dofs[static_cast<std::size_t>(d)].c_str(), r.range[d], r.rms[d], r.max_abs[d],
+                 r.range[d] > 0 ? 100 * r.rms[d] / r.range[d] : 0.0);
 }
 
 }  // namespace
@@ -53,21 +56,34 @@ int main(int argc, char** argv) {
     std::string output = "-", reference_file;
     TableFormat format = TableFormat::text;
     enum { loss = 256, loss_scale, max_it, rep, against, binary };
-    const std::vector<option> longs = cli::with_model_options({
-        {"method", required_argument, nullptr, 'm'},       {"loss", required_argument, nullptr, loss},
-        {"loss-scale", required_argument, nullptr, loss_scale}, {"max-iterations", required_argument, nullptr, max_it},
-        {"report", no_argument, nullptr, rep},             {"report-against", required_argument, nullptr, against},
-        {"output", required_argument, nullptr, 'o'},       {"binary", no_argument, nullptr, binary},
-        {"quiet", no_argument, nullptr, 'q'},              {"help", no_argument, nullptr, 'h'},
-        {"version", no_argument, nullptr, 'V'}});
+    const std::vector<option> longs =
+        cli::with_model_options({{"method", required_argument, nullptr, 'm'},
+                                 {"loss", required_argument, nullptr, loss},
+                                 {"loss-scale", required_argument, nullptr, loss_scale},
+                                 {"max-iterations", required_argument, nullptr, max_it},
+                                 {"report", no_argument, nullptr, rep},
+                                 {"report-against", required_argument, nullptr, against},
+                                 {"output", required_argument, nullptr, 'o'},
+                                 {"binary", no_argument, nullptr, binary},
+                                 {"quiet", no_argument, nullptr, 'q'},
+                                 {"help", no_argument, nullptr, 'h'},
+                                 {"version", no_argument, nullptr, 'V'}});
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":n:m:o:qhV", longs.data(), nullptr)) != -1;) {
       if (model.handle(c, optarg)) continue;
       switch (c) {
-        case 'm': fit.method = static_cast<FitMethod>(cli::parse_choice("--method", optarg, {"lwr", "ls", "ceres"})); break;
-        case loss: fit.loss = static_cast<RobustLoss>(cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"})); break;
+        case 'm':
+          fit.method =
+              static_cast<FitMethod>(cli::parse_choice("--method", optarg, {"lwr", "ls", "ceres"}));
+          break;
+        case loss:
+          fit.loss = static_cast<RobustLoss>(
+              cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"}));
+          break;
         case loss_scale: fit.loss_scale = cli::parse_positive("--loss-scale", optarg); break;
-        case max_it: fit.max_iterations = cli::parse_int("--max-iterations", optarg, 1, 100000); break;
+        case max_it:
+          fit.max_iterations = cli::parse_int("--max-iterations", optarg, 1, 100000);
+          break;
         case rep: want_report = true; break;
         case against:
           reference_file = optarg;
@@ -76,7 +92,9 @@ int main(int argc, char** argv) {
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
-        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::none).c_str(), stdout); return 0;
+        case 'h':
+          std::fputs(cli::expand_help(help_text, ForcingScale::none).c_str(), stdout);
+          return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }
@@ -96,7 +114,8 @@ int main(int argc, char** argv) {
         throw_data(reference_file, "the reference trajectory has other DOFs than " + table.origin);
       cli::at(table.origin, [&] {
         const Dmp dmp = fit_dmp(demo, fit);
-        if (want_report && !quiet) report(dmp, reference ? *reference : demo, table.origin, reference_file.c_str());
+        if (want_report && !quiet)
+          report(dmp, reference ? *reference : demo, table.origin, reference_file.c_str());
         write_table(out, dmps_to_table({dmp}), format);
       });
     }

@@ -1,10 +1,10 @@
 // dmp-generalize: queries -> one dmp row each, by statistical generalization
 // over the examples of a database (paper eq. (6), section II).
 #include "common/cli.hpp"
+#include "dmptk/core/table_io.hpp"
 #include "dmptk/generalize/database.hpp"
 #include "dmptk/generalize/example_cache.hpp"
 #include "dmptk/generalize/generalize.hpp"
-#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 
@@ -13,7 +13,8 @@
 
 namespace {
 
-const char* help_text = R"(Usage: dmp-generalize --db DIR [--query V[,V...]]... [OPTIONS] [FILE]
+const char* help_text =
+    R"(Usage: dmp-generalize --db DIR [--query V[,V...]]... [OPTIONS] [FILE]
 Generalize the examples of the database DIR to each query and write one dmp
 table with one row per query: the shape weights w by locally weighted
 regression over the examples' samples, the goal g, start y0, duration tau
@@ -25,7 +26,8 @@ of FILE or standard input (columns named as the database's query).
   -Q, --query V[,V...]     a query; may be given several times
   -k, --neighbours K       use only the K examples nearest to each query
                            (default: all, as in the paper)
-%GENERALIZATION%%MODEL%  -o, --output FILE        write to FILE (atomically) instead of standard output
+%GENERALIZATION%%MODEL%)"
+    R"(  -o, --output FILE        write to FILE (atomically) instead of standard output
       --binary             write binary tables
   -q, --quiet              no warnings (extrapolation, GP optimisation)
   -h, --help               show this help and exit
@@ -51,12 +53,15 @@ int main(int argc, char** argv) {
     bool quiet = false;
     TableFormat format = TableFormat::text;
     enum { binary = 256 };
-    const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options({
-        {"db", required_argument, nullptr, 'd'},          {"query", required_argument, nullptr, 'Q'},
-        {"neighbours", required_argument, nullptr, 'k'},  {"output", required_argument, nullptr, 'o'},
-        {"binary", no_argument, nullptr, binary},
-        {"quiet", no_argument, nullptr, 'q'},             {"help", no_argument, nullptr, 'h'},
-        {"version", no_argument, nullptr, 'V'}}));
+    const std::vector<option> longs = cli::with_model_options(
+        cli::with_generalization_options({{"db", required_argument, nullptr, 'd'},
+                                          {"query", required_argument, nullptr, 'Q'},
+                                          {"neighbours", required_argument, nullptr, 'k'},
+                                          {"output", required_argument, nullptr, 'o'},
+                                          {"binary", no_argument, nullptr, binary},
+                                          {"quiet", no_argument, nullptr, 'q'},
+                                          {"help", no_argument, nullptr, 'h'},
+                                          {"version", no_argument, nullptr, 'V'}}));
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":d:Q:k:n:o:qhV", longs.data(), nullptr)) != -1;) {
       if (model.handle(c, optarg) || generalization.handle(c, optarg)) continue;
@@ -67,7 +72,9 @@ int main(int argc, char** argv) {
         case 'o': output = cli::output_path(optarg); break;
         case binary: format = TableFormat::binary; break;
         case 'q': quiet = true; break;
-        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::amplitude).c_str(), stdout); return 0;
+        case 'h':
+          std::fputs(cli::expand_help(help_text, ForcingScale::amplitude).c_str(), stdout);
+          return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }
@@ -75,7 +82,8 @@ int main(int argc, char** argv) {
     model.finish();
     options.fit = model.fit;
     if (db.empty()) throw_usage("--db DIR is required");
-    if (!queries.empty() && optind < argc) throw_usage("give the queries with --query or in a FILE, not both");
+    if (!queries.empty() && optind < argc)
+      throw_usage("give the queries with --query or in a FILE, not both");
 
     // Everything under the database's shared lock.
     DatabaseLock lock(db, false);
@@ -90,13 +98,15 @@ int main(int argc, char** argv) {
       for (const auto& name : index.query_names) cols.push_back(table.require_column(name));
       for (Eigen::Index r = 0; r < table.rows(); ++r) {
         Eigen::VectorXd q(dims);
-        for (Eigen::Index i = 0; i < dims; ++i) q[i] = table.data(r, cols[static_cast<std::size_t>(i)]);
+        for (Eigen::Index i = 0; i < dims; ++i)
+          q[i] = table.data(r, cols[static_cast<std::size_t>(i)]);
         qs.push_back(q);
       }
       if (qs.empty()) throw_data(table.origin, "the query table has no rows");
     } else {
       for (const auto& values : queries)
-        qs.emplace_back(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+        qs.emplace_back(Eigen::Map<const Eigen::VectorXd>(
+            values.data(), static_cast<Eigen::Index>(values.size())));
     }
     std::vector<Dmp> rows;
     for (const Eigen::VectorXd& q : qs) {
@@ -106,7 +116,8 @@ int main(int argc, char** argv) {
       for (const auto& w : result.warnings)
         if (w.find("outside the convex hull") != std::string::npos) warnings.push_back(w);
       if (!quiet)
-        for (const auto& w : warnings) std::fprintf(stderr, "dmp-generalize: warning: %s\n", w.c_str());
+        for (const auto& w : warnings)
+          std::fprintf(stderr, "dmp-generalize: warning: %s\n", w.c_str());
       rows.push_back(std::move(result.dmp));
     }
     Output out = Output::open(output);

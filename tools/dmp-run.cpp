@@ -1,7 +1,7 @@
 // dmp-run: dmp rows -> one trajectory table each (integration of eqs. (1)-(3)).
 #include "common/cli.hpp"
-#include "dmptk/dmp/integrator.hpp"
 #include "dmptk/core/table_io.hpp"
+#include "dmptk/dmp/integrator.hpp"
 
 #include <getopt.h>
 
@@ -30,8 +30,8 @@ trajectory table per row.
 See dmp-run(1) and dmptk-table(5).
 )";
 
-void apply(std::vector<std::pair<std::string, double>> const& changes, dmptk::Dmp& dmp, Eigen::VectorXd& target,
-           const char* option) {
+void apply(std::vector<std::pair<std::string, double>> const& changes, dmptk::Dmp& dmp,
+           Eigen::VectorXd& target, const char* option) {
   for (const auto& [name, value] : changes) {
     bool found = false;
     for (int d = 0; d < dmp.dof_count(); ++d)
@@ -54,14 +54,19 @@ int main(int argc, char** argv) {
     std::string output = "-";
     TableFormat format = TableFormat::text;
     enum { velocity = 256, acceleration, binary };
-    const option longs[] = {
-        {"dt", required_argument, nullptr, 'd'},       {"duration", required_argument, nullptr, 'D'},
-        {"tau", required_argument, nullptr, 't'},      {"goal", required_argument, nullptr, 'g'},
-        {"start", required_argument, nullptr, 's'},    {"velocity", no_argument, nullptr, velocity},
-        {"acceleration", no_argument, nullptr, acceleration}, {"output", required_argument, nullptr, 'o'},
-        {"binary", no_argument, nullptr, binary},      {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},           {"version", no_argument, nullptr, 'V'},
-        {nullptr, 0, nullptr, 0}};
+    const option longs[] = {{"dt", required_argument, nullptr, 'd'},
+                            {"duration", required_argument, nullptr, 'D'},
+                            {"tau", required_argument, nullptr, 't'},
+                            {"goal", required_argument, nullptr, 'g'},
+                            {"start", required_argument, nullptr, 's'},
+                            {"velocity", no_argument, nullptr, velocity},
+                            {"acceleration", no_argument, nullptr, acceleration},
+                            {"output", required_argument, nullptr, 'o'},
+                            {"binary", no_argument, nullptr, binary},
+                            {"quiet", no_argument, nullptr, 'q'},
+                            {"help", no_argument, nullptr, 'h'},
+                            {"version", no_argument, nullptr, 'V'},
+                            {nullptr, 0, nullptr, 0}};
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":d:D:t:g:s:o:qhV", longs, nullptr)) != -1;) {
       switch (c) {
@@ -75,8 +80,12 @@ int main(int argc, char** argv) {
           break;
         }
         case 't': tau = cli::parse_positive("--tau", optarg); break;
-        case 'g': for (auto& a : cli::parse_assignments("--goal", optarg)) goals.push_back(a); break;
-        case 's': for (auto& a : cli::parse_assignments("--start", optarg)) starts.push_back(a); break;
+        case 'g':
+          for (auto& a : cli::parse_assignments("--goal", optarg)) goals.push_back(a);
+          break;
+        case 's':
+          for (auto& a : cli::parse_assignments("--start", optarg)) starts.push_back(a);
+          break;
         case velocity: roll.velocities = true; break;
         case acceleration: roll.accelerations = true; break;
         case 'o': output = cli::output_path(optarg); break;
@@ -103,7 +112,8 @@ int main(int argc, char** argv) {
         roll.dt = dt > 0 ? dt : sample_dt;
         roll.duration = duration_taus > 0 ? duration_taus * dmp.tau : duration;
         // Too many samples is the options' fault when they set the time grid, else the row's.
-        if ((dt > 0 || duration > 0) && (roll.duration < 0 ? dmp.tau : roll.duration) / roll.dt > 1e8)
+        if ((dt > 0 || duration > 0) &&
+            (roll.duration < 0 ? dmp.tau : roll.duration) / roll.dt > 1e8)
           throw_usage("--dt and --duration would give more than 1e8 samples");
         cli::at(table.origin + " (row " + std::to_string(&dmp - dmps.data() + 1) + ")", [&] {
           dmp.check("");

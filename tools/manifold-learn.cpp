@@ -2,10 +2,10 @@
 // generalization (eq. 6) until the environment's outcome meets the target.
 #include "common/cli.hpp"
 #include "common/learner.hpp"
+#include "dmptk/core/table_io.hpp"
 #include "dmptk/generalize/database.hpp"
 #include "dmptk/generalize/example_cache.hpp"
 #include "dmptk/learn/manifold.hpp"
-#include "dmptk/core/table_io.hpp"
 
 #include <getopt.h>
 
@@ -53,27 +53,41 @@ int main(int argc, char** argv) {
     std::string db;
     std::vector<double> start;
     enum { rate = 256, perturbation, start_opt };
-    using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code, cli::binary_code;
-    const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options(cli::with_rollout_options({
-        {"db", required_argument, nullptr, 'd'},               {"method", required_argument, nullptr, 'm'},
-        {"precision", required_argument, nullptr, precision_code}, {"success", required_argument, nullptr, success_code},
-        {"max-rollouts", required_argument, nullptr, max_rollouts_code}, {"rate", required_argument, nullptr, rate},
-        {"perturbation", required_argument, nullptr, perturbation}, {"start", required_argument, nullptr, start_opt},
-        {"dt", required_argument, nullptr, dt_code},           {"output", required_argument, nullptr, 'o'},
-        {"binary", no_argument, nullptr, binary_code},         {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},                   {"version", no_argument, nullptr, 'V'}})));
+    using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code,
+        cli::binary_code;
+    const std::vector<option> longs = cli::with_model_options(cli::with_generalization_options(
+        cli::with_rollout_options({{"db", required_argument, nullptr, 'd'},
+                                   {"method", required_argument, nullptr, 'm'},
+                                   {"precision", required_argument, nullptr, precision_code},
+                                   {"success", required_argument, nullptr, success_code},
+                                   {"max-rollouts", required_argument, nullptr, max_rollouts_code},
+                                   {"rate", required_argument, nullptr, rate},
+                                   {"perturbation", required_argument, nullptr, perturbation},
+                                   {"start", required_argument, nullptr, start_opt},
+                                   {"dt", required_argument, nullptr, dt_code},
+                                   {"output", required_argument, nullptr, 'o'},
+                                   {"binary", no_argument, nullptr, binary_code},
+                                   {"quiet", no_argument, nullptr, 'q'},
+                                   {"help", no_argument, nullptr, 'h'},
+                                   {"version", no_argument, nullptr, 'V'}})));
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":d:t:e:m:n:o:qhV", longs.data(), nullptr)) != -1;) {
-      if (model.handle(c, optarg) || generalization.handle(c, optarg) || run.handle(c, optarg)) continue;
+      if (model.handle(c, optarg) || generalization.handle(c, optarg) || run.handle(c, optarg))
+        continue;
       switch (c) {
         case 'd': db = optarg; break;
         case 'm':
-          learn.method = static_cast<ManifoldMethod>(cli::parse_choice("--method", optarg, {"fd", "const", "secant"}));
+          learn.method = static_cast<ManifoldMethod>(
+              cli::parse_choice("--method", optarg, {"fd", "const", "secant"}));
           break;
         case rate: learn.rate = cli::parse_positive("--rate", optarg); break;
-        case perturbation: learn.perturbation = cli::parse_positive("--perturbation", optarg); break;
+        case perturbation:
+          learn.perturbation = cli::parse_positive("--perturbation", optarg);
+          break;
         case start_opt: start = cli::parse_numbers("--start", optarg, 1, 1000); break;
-        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::amplitude).c_str(), stdout); return 0;
+        case 'h':
+          std::fputs(cli::expand_help(help_text, ForcingScale::amplitude).c_str(), stdout);
+          return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }
@@ -91,33 +105,42 @@ int main(int argc, char** argv) {
     const auto dims = static_cast<Eigen::Index>(index.query_names.size());
     Eigen::VectorXd initial(dims);
     if (!start.empty()) {
-      if (static_cast<Eigen::Index>(start.size()) != dims) throw_usage("--start has " + std::to_string(start.size()) + " values; the database's queries have " + std::to_string(dims));
+      if (static_cast<Eigen::Index>(start.size()) != dims)
+        throw_usage("--start has " + std::to_string(start.size()) +
+                    " values; the database's queries have " + std::to_string(dims));
       initial = Eigen::Map<const Eigen::VectorXd>(start.data(), dims);
     } else {
       initial = index.queries.colwise().mean().transpose();
       for (Eigen::Index i = 0; i < dims; ++i)
         for (std::size_t c = 0; c < target.columns.size(); ++c)
-          if (target.columns[c] == index.query_names[static_cast<std::size_t>(i)]) initial[i] = target.values[static_cast<Eigen::Index>(c)];
+          if (target.columns[c] == index.query_names[static_cast<std::size_t>(i)])
+            initial[i] = target.values[static_cast<Eigen::Index>(c)];
     }
     std::vector<std::string> warnings;
     const Generalizer& generalizer = model_of_db.for_query(initial, 0, warnings);
     if (!run.quiet)
-      for (const auto& w : warnings) std::fprintf(stderr, "manifold-learn: warning: %s\n", w.c_str());
+      for (const auto& w : warnings)
+        std::fprintf(stderr, "manifold-learn: warning: %s\n", w.c_str());
     cli::Run learning(run, target, Goal(run.precision, run.success), index.query_names,
-                      {{"tool", "manifold-learn"}, {"db", db}, {"target", run.rollout.target_text},
+                      {{"tool", "manifold-learn"},
+                       {"db", db},
+                       {"target", run.rollout.target_text},
                        {"method", to_string(learn.method)}});
-    const ManifoldResult result =
-        learn_on_manifold(generalizer, index.queries, index.query_names, initial, learning.search(), learn);
+    const ManifoldResult result = learn_on_manifold(generalizer, index.queries, index.query_names,
+                                                    initial, learning.search(), learn);
     Dmp learned = result.dmp;
-    cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts, result.updates);
+    cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts,
+                              result.updates);
     std::string q_text;
-    for (Eigen::Index i = 0; i < result.query.size(); ++i) q_text += (i ? "," : "") + format_number(result.query[i]);
+    for (Eigen::Index i = 0; i < result.query.size(); ++i)
+      q_text += (i ? "," : "") + format_number(result.query[i]);
     learned.extra_metadata.emplace_back("query", q_text);
     cli::write_learned(run, learned);
     if (!run.quiet)
-      std::fprintf(stderr, "manifold-learn: %s: error %s after %ld roll-outs (%ld updates), q = %s\n",
-                   result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
-                   result.updates, q_text.c_str());
+      std::fprintf(stderr,
+                   "manifold-learn: %s: error %s after %ld roll-outs (%ld updates), q = %s\n",
+                   result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(),
+                   result.rollouts, result.updates, q_text.c_str());
     return 0;
   });
 }

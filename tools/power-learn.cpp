@@ -2,8 +2,8 @@
 // parameters theta themselves, by PoWER (eq. 13) or CMA-ES.
 #include "common/cli.hpp"
 #include "common/learner.hpp"
-#include "dmptk/learn/policy_search.hpp"
 #include "dmptk/core/table_io.hpp"
+#include "dmptk/learn/policy_search.hpp"
 
 #include <getopt.h>
 
@@ -60,21 +60,41 @@ int main(int argc, char** argv) {
     std::string tolerance_text;
     std::vector<std::string> groups = {"w", "g", "tau"};
     double reward_scale = 1;
-    enum { reward_scale_opt = 256, sigma, decay, adapt, clip, best, per_update, population, tolerance };
-    using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code, cli::binary_code;
-    std::vector<option> longs = cli::with_rollout_options({
-        {"reward-scale", required_argument, nullptr, reward_scale_opt},
-        {"method", required_argument, nullptr, 'm'},        {"learn", required_argument, nullptr, 'l'},
-        {"sigma", required_argument, nullptr, sigma},       {"decay", required_argument, nullptr, decay},
-        {"adapt-variance", no_argument, nullptr, adapt},    {"sigma-clip", required_argument, nullptr, clip},
-        {"best", required_argument, nullptr, best},         {"rollouts-per-update", required_argument, nullptr, per_update},
-        {"population", required_argument, nullptr, population}, {"seed", required_argument, nullptr, 's'},
-        {"precision", required_argument, nullptr, precision_code}, {"success", required_argument, nullptr, success_code},
-        {"tolerance", required_argument, nullptr, tolerance},
-        {"max-rollouts", required_argument, nullptr, max_rollouts_code}, {"dt", required_argument, nullptr, dt_code},
-        {"output", required_argument, nullptr, 'o'},        {"binary", no_argument, nullptr, binary_code},
-        {"quiet", no_argument, nullptr, 'q'},               {"help", no_argument, nullptr, 'h'},
-        {"version", no_argument, nullptr, 'V'}});
+    enum {
+      reward_scale_opt = 256,
+      sigma,
+      decay,
+      adapt,
+      clip,
+      best,
+      per_update,
+      population,
+      tolerance
+    };
+    using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code,
+        cli::binary_code;
+    std::vector<option> longs =
+        cli::with_rollout_options({{"reward-scale", required_argument, nullptr, reward_scale_opt},
+                                   {"method", required_argument, nullptr, 'm'},
+                                   {"learn", required_argument, nullptr, 'l'},
+                                   {"sigma", required_argument, nullptr, sigma},
+                                   {"decay", required_argument, nullptr, decay},
+                                   {"adapt-variance", no_argument, nullptr, adapt},
+                                   {"sigma-clip", required_argument, nullptr, clip},
+                                   {"best", required_argument, nullptr, best},
+                                   {"rollouts-per-update", required_argument, nullptr, per_update},
+                                   {"population", required_argument, nullptr, population},
+                                   {"seed", required_argument, nullptr, 's'},
+                                   {"precision", required_argument, nullptr, precision_code},
+                                   {"success", required_argument, nullptr, success_code},
+                                   {"tolerance", required_argument, nullptr, tolerance},
+                                   {"max-rollouts", required_argument, nullptr, max_rollouts_code},
+                                   {"dt", required_argument, nullptr, dt_code},
+                                   {"output", required_argument, nullptr, 'o'},
+                                   {"binary", no_argument, nullptr, binary_code},
+                                   {"quiet", no_argument, nullptr, 'q'},
+                                   {"help", no_argument, nullptr, 'h'},
+                                   {"version", no_argument, nullptr, 'V'}});
     longs.push_back({nullptr, 0, nullptr, 0});
     std::vector<std::string> power_only, cmaes_only;  // given options of one method
     opterr = 0;
@@ -82,16 +102,21 @@ int main(int argc, char** argv) {
       const char* name = nullptr;
       for (const option& o : longs)
         if (o.name && o.val == c) name = o.name;
-      if (c == decay || c == adapt || c == clip || c == best || c == per_update) power_only.emplace_back(name);
+      if (c == decay || c == adapt || c == clip || c == best || c == per_update)
+        power_only.emplace_back(name);
       if (c == population) cmaes_only.emplace_back(name);
       if (run.handle(c, optarg)) continue;
       switch (c) {
         case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
-        case 'm': learn.method = static_cast<PolicyMethod>(cli::parse_choice("--method", optarg, {"power", "cmaes"})); break;
+        case 'm':
+          learn.method =
+              static_cast<PolicyMethod>(cli::parse_choice("--method", optarg, {"power", "cmaes"}));
+          break;
         case 'l': groups = cli::parse_names("--learn", optarg); break;
         case sigma:
           for (const auto& [group, fraction] : cli::parse_assignments("--sigma", optarg)) {
-            if (!(fraction > 0)) throw_usage("--sigma: the fraction of '" + group + "' must be positive");
+            if (!(fraction > 0))
+              throw_usage("--sigma: the fraction of '" + group + "' must be positive");
             learn.sigma.push_back({group, fraction});
           }
           break;
@@ -108,14 +133,20 @@ int main(int argc, char** argv) {
           break;
         }
         case best: learn.power.best = cli::parse_int("--best", optarg, 1, 1000000); break;
-        case per_update: learn.rollouts_per_update = cli::parse_int("--rollouts-per-update", optarg, 1, 1000000); break;
-        case population: learn.population = cli::parse_int("--population", optarg, 2, 1000000); break;
+        case per_update:
+          learn.rollouts_per_update = cli::parse_int("--rollouts-per-update", optarg, 1, 1000000);
+          break;
+        case population:
+          learn.population = cli::parse_int("--population", optarg, 2, 1000000);
+          break;
         case 's': learn.seed = cli::parse_seed("--seed", optarg); break;
         case tolerance:
           tolerance_text = optarg;
           if (tolerance_text.empty()) throw_usage("--tolerance names no columns");
           break;
-        case 'h': std::fputs(cli::expand_help(help_text, ForcingScale::none).c_str(), stdout); return 0;
+        case 'h':
+          std::fputs(cli::expand_help(help_text, ForcingScale::none).c_str(), stdout);
+          return 0;
         case 'V': cli::print_version(); return 0;
         default: cli::bad_option(c, argv, longs.data());
       }
@@ -125,22 +156,29 @@ int main(int argc, char** argv) {
       throw_usage("--" + cmaes_only[0] + " is an option of --method cmaes");
     if (learn.method == PolicyMethod::cmaes && !power_only.empty())
       throw_usage("--" + power_only[0] + " is an option of --method power");
-    if (learn.power.adapt_variance && learn.power.decay != 1) throw_usage("--decay and --adapt-variance are two schedules of sigma; give one");
-    if (!learn.power.adapt_variance && std::find(power_only.begin(), power_only.end(), "sigma-clip") != power_only.end())
+    if (learn.power.adapt_variance && learn.power.decay != 1)
+      throw_usage("--decay and --adapt-variance are two schedules of sigma; give one");
+    if (!learn.power.adapt_variance &&
+        std::find(power_only.begin(), power_only.end(), "sigma-clip") != power_only.end())
       throw_usage("--sigma-clip bounds the adapted sigma: it needs --adapt-variance");
     run.check_output();
     target.reward_scale = reward_scale;
     std::vector<Goal::Tolerance> tolerances;
     if (!tolerance_text.empty()) {
-      if (!run.success.empty()) throw_usage("--tolerance and --success are two different goals; give one");
+      if (!run.success.empty())
+        throw_usage("--tolerance and --success are two different goals; give one");
       tolerances = cli::parse_tolerances(tolerance_text, target);
     }
 
     Input in = Input::open(cli::single_input(argc, argv, optind));
     const std::vector<Table> tables = read_tables(in);
-    if (tables.size() != 1) throw_data(in.name(), "power-learn takes one dmp table (this input has " + std::to_string(tables.size()) + ")");
+    if (tables.size() != 1)
+      throw_data(in.name(), "power-learn takes one dmp table (this input has " +
+                                std::to_string(tables.size()) + ")");
     const std::vector<Dmp> dmps = dmps_from_table(tables[0]);
-    if (dmps.size() != 1) throw_data(tables[0].origin, "power-learn takes one dmp row (this table has " + std::to_string(dmps.size()) + ")");
+    if (dmps.size() != 1)
+      throw_data(tables[0].origin, "power-learn takes one dmp row (this table has " +
+                                       std::to_string(dmps.size()) + ")");
     const Dmp& start = dmps[0];
     start.check(tables[0].origin);
     const ThetaLayout layout(start, groups);
@@ -148,24 +186,34 @@ int main(int argc, char** argv) {
     const char* method = to_string(learn.method);
     std::string learned_groups;
     for (const auto& g : groups) learned_groups.append(learned_groups.empty() ? "" : ",").append(g);
-    cli::Run learning(run, target, Goal(run.precision, run.success, std::move(tolerances)), layout.names(),
-                      {{"tool", "power-learn"}, {"target", run.rollout.target_text}, {"method", method},
-                       {"learn", learned_groups}, {"seed", std::to_string(learn.seed)}});
+    cli::Run learning(run, target, Goal(run.precision, run.success, std::move(tolerances)),
+                      layout.names(),
+                      {{"tool", "power-learn"},
+                       {"target", run.rollout.target_text},
+                       {"method", method},
+                       {"learn", learned_groups},
+                       {"seed", std::to_string(learn.seed)}});
     const PolicySearchResult result = search_policy(start, layout, learning.search(), learn);
     Dmp learned = result.dmp;
-    std::erase_if(learned.extra_metadata, [](const auto& kv) {  // a learner's, from the start: stale now
-      for (const char* key : {"learned_error", "reached", "rollouts", "updates", "method", "mean_error", "query"})
-        if (kv.first == key) return true;
-      return false;
-    });
-    cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts, result.updates);
+    std::erase_if(
+        learned.extra_metadata, [](const auto& kv) {  // a learner's, from the start: stale now
+          for (const char* key :
+               {"learned_error", "reached", "rollouts", "updates", "method", "mean_error", "query"})
+            if (kv.first == key) return true;
+          return false;
+        });
+    cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts,
+                              result.updates);
     learned.extra_metadata.emplace_back("method", method);
-    if (result.mean_error >= 0) learned.extra_metadata.emplace_back("mean_error", format_number(result.mean_error));
+    if (result.mean_error >= 0)
+      learned.extra_metadata.emplace_back("mean_error", format_number(result.mean_error));
     cli::write_learned(run, learned);
     if (!run.quiet)
-      std::fprintf(stderr, "power-learn: %s: error %s after %ld roll-out%s (%ld update%s, %ld parameters)\n",
-                   result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(), result.rollouts,
-                   result.rollouts == 1 ? "" : "s", result.updates, result.updates == 1 ? "" : "s", static_cast<long>(layout.size()));
+      std::fprintf(
+          stderr, "power-learn: %s: error %s after %ld roll-out%s (%ld update%s, %ld parameters)\n",
+          result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(),
+          result.rollouts, result.rollouts == 1 ? "" : "s", result.updates,
+          result.updates == 1 ? "" : "s", static_cast<long>(layout.size()));
     return 0;
   });
 }

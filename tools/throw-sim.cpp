@@ -1,13 +1,13 @@
 // throw-sim: the throwing environment (doc/design.md §5, §7). Trajectory tables in,
 // one outcome row (or one observation table) per trajectory out; --plan
 // writes throwing trajectories instead.
-#include "dmptk/world/camera.hpp"
 #include "common/cli.hpp"
 #include "common/world_options.hpp"
 #include "dmptk/core/rng.hpp"
 #include "dmptk/core/table_io.hpp"
-#include "dmptk/world/throw_plan.hpp"
+#include "dmptk/world/camera.hpp"
 #include "dmptk/world/outcome.hpp"
+#include "dmptk/world/throw_plan.hpp"
 #include "dmptk/world/throwing.hpp"
 
 #include <getopt.h>
@@ -77,31 +77,60 @@ int main(int argc, char** argv) {
     std::vector<std::vector<double>> plans;
     ThrowPlanOptions plan_options;
     TableFormat format = TableFormat::text;
-    enum { tip_opt = 256, drag, ball, plane, repeat, camera_opt, noise, dropout, outliers, seed_opt, plan,
-           joints, swing_time, release_pitch, elbow_ratio, yaw_swing, dt, binary };
-    const option longs[] = {
-        {"robot", required_argument, nullptr, 'r'},          {"tip", required_argument, nullptr, tip_opt},
-        {"posture", required_argument, nullptr, 'p'},        {"release", required_argument, nullptr, 'R'},
-        {"drag", no_argument, nullptr, drag},                {"ball", required_argument, nullptr, ball},
-        {"plane", required_argument, nullptr, plane},        {"repeatability", required_argument, nullptr, repeat},
-        {"camera", required_argument, nullptr, camera_opt},  {"noise", required_argument, nullptr, noise},
-        {"dropout", required_argument, nullptr, dropout},    {"outliers", required_argument, nullptr, outliers},
-        {"seed", required_argument, nullptr, seed_opt},      {"plan", required_argument, nullptr, plan},
-        {"joints", required_argument, nullptr, joints},      {"swing-time", required_argument, nullptr, swing_time},
-        {"release-pitch", required_argument, nullptr, release_pitch},
-        {"elbow-ratio", required_argument, nullptr, elbow_ratio},
-        {"yaw-swing", required_argument, nullptr, yaw_swing},
-        {"dt", required_argument, nullptr, dt},              {"output", required_argument, nullptr, 'o'},
-        {"binary", no_argument, nullptr, binary},            {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},                 {"version", no_argument, nullptr, 'V'},
-        {nullptr, 0, nullptr, 0}};
+    enum {
+      tip_opt = 256,
+      drag,
+      ball,
+      plane,
+      repeat,
+      camera_opt,
+      noise,
+      dropout,
+      outliers,
+      seed_opt,
+      plan,
+      joints,
+      swing_time,
+      release_pitch,
+      elbow_ratio,
+      yaw_swing,
+      dt,
+      binary
+    };
+    const option longs[] = {{"robot", required_argument, nullptr, 'r'},
+                            {"tip", required_argument, nullptr, tip_opt},
+                            {"posture", required_argument, nullptr, 'p'},
+                            {"release", required_argument, nullptr, 'R'},
+                            {"drag", no_argument, nullptr, drag},
+                            {"ball", required_argument, nullptr, ball},
+                            {"plane", required_argument, nullptr, plane},
+                            {"repeatability", required_argument, nullptr, repeat},
+                            {"camera", required_argument, nullptr, camera_opt},
+                            {"noise", required_argument, nullptr, noise},
+                            {"dropout", required_argument, nullptr, dropout},
+                            {"outliers", required_argument, nullptr, outliers},
+                            {"seed", required_argument, nullptr, seed_opt},
+                            {"plan", required_argument, nullptr, plan},
+                            {"joints", required_argument, nullptr, joints},
+                            {"swing-time", required_argument, nullptr, swing_time},
+                            {"release-pitch", required_argument, nullptr, release_pitch},
+                            {"elbow-ratio", required_argument, nullptr, elbow_ratio},
+                            {"yaw-swing", required_argument, nullptr, yaw_swing},
+                            {"dt", required_argument, nullptr, dt},
+                            {"output", required_argument, nullptr, 'o'},
+                            {"binary", no_argument, nullptr, binary},
+                            {"quiet", no_argument, nullptr, 'q'},
+                            {"help", no_argument, nullptr, 'h'},
+                            {"version", no_argument, nullptr, 'V'},
+                            {nullptr, 0, nullptr, 0}};
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":r:p:R:o:qhV", longs, nullptr)) != -1;) {
       switch (c) {
         case 'r': robot = cli::output_path(optarg, "--robot"); break;
         case tip_opt: tip = optarg; break;
         case 'p':
-          for (auto& value : cli::parse_assignments("--posture", optarg)) posture_values.push_back(value);
+          for (auto& value : cli::parse_assignments("--posture", optarg))
+            posture_values.push_back(value);
           break;
         case 'R': world.release = cli::parse_probability("--release", optarg); break;
         case drag: world.flight.drag = true; break;
@@ -126,16 +155,24 @@ int main(int argc, char** argv) {
         case plan: plans.push_back(cli::parse_numbers("--plan", optarg, 2, 3)); break;
         case joints: {
           const auto names = cli::parse_names("--joints", optarg);
-          if (names.size() != 3) throw_usage("--joints takes three joint names: yaw, shoulder, elbow");
+          if (names.size() != 3)
+            throw_usage("--joints takes three joint names: yaw, shoulder, elbow");
           for (std::size_t k = 0; k < 3; ++k) plan_options.joints[k] = names[k];
           break;
         }
-        case swing_time: plan_options.swing_time = cli::parse_positive("--swing-time", optarg); break;
-        case release_pitch: plan_options.release_pitch = cli::parse_double("--release-pitch", optarg); break;
-        case elbow_ratio: plan_options.elbow_ratio = cli::parse_positive("--elbow-ratio", optarg); break;
+        case swing_time:
+          plan_options.swing_time = cli::parse_positive("--swing-time", optarg);
+          break;
+        case release_pitch:
+          plan_options.release_pitch = cli::parse_double("--release-pitch", optarg);
+          break;
+        case elbow_ratio:
+          plan_options.elbow_ratio = cli::parse_positive("--elbow-ratio", optarg);
+          break;
         case yaw_swing:
           plan_options.yaw_swing = cli::parse_double("--yaw-swing", optarg);
-          if (!(plan_options.yaw_swing >= 0 && plan_options.yaw_swing <= 1)) throw_usage("--yaw-swing must be from 0 to 1 rad");
+          if (!(plan_options.yaw_swing >= 0 && plan_options.yaw_swing <= 1))
+            throw_usage("--yaw-swing must be from 0 to 1 rad");
           break;
         case dt: plan_options.sample_dt = cli::parse_positive("--dt", optarg); break;
         case 'o': output = cli::output_path(optarg); break;
@@ -147,7 +184,8 @@ int main(int argc, char** argv) {
       }
     }
     if (!plans.empty() && (observe || optind < argc))
-      throw_usage("--plan reads no input and writes trajectories; it does not go with --camera or a FILE");
+      throw_usage(
+          "--plan reads no input and writes trajectories; it does not go with --camera or a FILE");
     if (!plans.empty()) check(plan_options);
     if (robot.empty()) robot = cli::data_file("robots/pa10.urdf");
     const Chain chain = Chain::load(robot, tip);
@@ -161,21 +199,28 @@ int main(int argc, char** argv) {
     if (!plans.empty()) {
       Output out = Output::open(output);
       for (const auto& target : plans) {
-        const std::optional<double> angle = target.size() == 3 ? std::optional<double>(target[2]) : std::nullopt;
+        const std::optional<double> angle =
+            target.size() == 3 ? std::optional<double>(target[2]) : std::nullopt;
         PlannedThrow planned;
         cli::at("--plan " + format_number(target[0]) + "," + format_number(target[1]) +
                     (angle ? "," + format_number(*angle) : std::string()),
-                [&] { planned = plan_throw(chain, world, {target[0], target[1]}, angle, plan_options); });
+                [&] {
+                  planned = plan_throw(chain, world, {target[0], target[1]}, angle, plan_options);
+                });
         Table table = trajectory_to_table(planned.trajectory);
         const auto& c = planned.outcome.crossing;
-        table.notes.push_back("planned by throw-sim for the target (" + format_number(target[0]) + ", " +
-                              format_number(target[1]) + "): lands at (" + format_number(c.position.x()) + ", " +
-                              format_number(c.position.y()) + "), angle " + format_number(c.angle) +
-                              " rad, release speed " + format_number(planned.outcome.release_velocity.norm()) + " m/s");
+        table.notes.push_back("planned by throw-sim for the target (" + format_number(target[0]) +
+                              ", " + format_number(target[1]) + "): lands at (" +
+                              format_number(c.position.x()) + ", " + format_number(c.position.y()) +
+                              "), angle " + format_number(c.angle) + " rad, release speed " +
+                              format_number(planned.outcome.release_velocity.norm()) + " m/s");
         write_table(out, table, format);
         if (!quiet)
-          std::fprintf(stderr, "throw-sim: target (%g, %g): landing error %.3g m, release speed %.4g m/s, peak shoulder speed %.4g rad/s\n",
-                       target[0], target[1], (c.position.head<2>() - Eigen::Vector2d(target[0], target[1])).norm(),
+          std::fprintf(stderr,
+                       "throw-sim: target (%g, %g): landing error %.3g m, release speed %.4g m/s, "
+                       "peak shoulder speed %.4g rad/s\n",
+                       target[0], target[1],
+                       (c.position.head<2>() - Eigen::Vector2d(target[0], target[1])).norm(),
                        planned.outcome.release_velocity.norm(), planned.omega);
       }
       out.commit();
@@ -192,7 +237,8 @@ int main(int argc, char** argv) {
       ThrowOptions executed = world;
       if (repeatability > 0) {
         executed.joint_offset.resize(chain.dof());
-        for (int j = 0; j < chain.dof(); ++j) executed.joint_offset[j] = repeatability * rng.normal();
+        for (int j = 0; j < chain.dof(); ++j)
+          executed.joint_offset[j] = repeatability * rng.normal();
       }
       cli::at(table->origin, [&] {
         table->expect_kind("trajectory");
@@ -200,9 +246,11 @@ int main(int argc, char** argv) {
       });
       if (observe) {
         double flight_time = outcome.crossing.time;
-        if (!outcome.landed) flight_time = 2 * std::max(0.0, outcome.release_velocity.z() / world.flight.gravity);
-        const Observations seen = observe_flight(outcome.release_position, outcome.release_velocity,
-                                                 outcome.release_time, flight_time, world.flight, camera, rng);
+        if (!outcome.landed)
+          flight_time = 2 * std::max(0.0, outcome.release_velocity.z() / world.flight.gravity);
+        const Observations seen =
+            observe_flight(outcome.release_position, outcome.release_velocity, outcome.release_time,
+                           flight_time, world.flight, camera, rng);
         write_table(out, observations_to_table(seen, camera.rate), format);
       } else {
         rows.write_row(throw_outcome_row(outcome, world.flight));

@@ -47,24 +47,31 @@ int main(int argc, char** argv) {
     int min_observations = 6;
     std::string output = "-";
     enum { drag = 256, ball, plane, min_obs };
-    const option longs[] = {
-        {"loss", required_argument, nullptr, 'l'},   {"loss-scale", required_argument, nullptr, 's'},
-        {"drag", no_argument, nullptr, drag},        {"ball", required_argument, nullptr, ball},
-        {"plane", required_argument, nullptr, plane}, {"min-observations", required_argument, nullptr, min_obs},
-        {"output", required_argument, nullptr, 'o'}, {"quiet", no_argument, nullptr, 'q'},
-        {"help", no_argument, nullptr, 'h'},         {"version", no_argument, nullptr, 'V'},
-        {nullptr, 0, nullptr, 0}};
+    const option longs[] = {{"loss", required_argument, nullptr, 'l'},
+                            {"loss-scale", required_argument, nullptr, 's'},
+                            {"drag", no_argument, nullptr, drag},
+                            {"ball", required_argument, nullptr, ball},
+                            {"plane", required_argument, nullptr, plane},
+                            {"min-observations", required_argument, nullptr, min_obs},
+                            {"output", required_argument, nullptr, 'o'},
+                            {"quiet", no_argument, nullptr, 'q'},
+                            {"help", no_argument, nullptr, 'h'},
+                            {"version", no_argument, nullptr, 'V'},
+                            {nullptr, 0, nullptr, 0}};
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":l:s:o:qhV", longs, nullptr)) != -1;) {
       switch (c) {
         case 'l':
-          track.loss = static_cast<RobustLoss>(cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"}));
+          track.loss = static_cast<RobustLoss>(
+              cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"}));
           break;
         case 's': track.loss_scale = cli::parse_positive("--loss-scale", optarg); break;
         case drag: track.drag = true; break;
         case ball: track.ball = cli::parse_ball("--ball", optarg); break;
         case plane: plane_height = cli::parse_double("--plane", optarg); break;
-        case min_obs: min_observations = cli::parse_int("--min-observations", optarg, 3, 1000000); break;
+        case min_obs:
+          min_observations = cli::parse_int("--min-observations", optarg, 3, 1000000);
+          break;
         case 'o': output = cli::output_path(optarg); break;
         case 'q': break;
         case 'h': std::fputs(help, stdout); return 0;
@@ -85,7 +92,8 @@ int main(int argc, char** argv) {
         const Eigen::Index ct = table->require_column("t"), cx = table->require_column("x"),
                            cy = table->require_column("y"), cz = table->require_column("z");
         if (table->rows() < min_observations)
-          throw_data("", "the table has " + std::to_string(table->rows()) + " observations; the fit needs at least " +
+          throw_data("", "the table has " + std::to_string(table->rows()) +
+                             " observations; the fit needs at least " +
                              std::to_string(min_observations) + " (see --min-observations)");
         Eigen::MatrixXd xyz(table->rows(), 3);
         xyz.col(0) = table->data.col(cx);

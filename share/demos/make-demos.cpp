@@ -33,7 +33,8 @@ Table sample(const std::vector<std::string>& dofs, double duration, double rate,
     const double time = static_cast<double>(i) / rate;
     motion(time / duration, y.data());
     t.data(i, 0) = time;
-    for (std::size_t j = 0; j < dofs.size(); ++j) t.data(i, static_cast<Eigen::Index>(j + 1)) = y[j];
+    for (std::size_t j = 0; j < dofs.size(); ++j)
+      t.data(i, static_cast<Eigen::Index>(j + 1)) = y[j];
   }
   return t;
 }
@@ -55,35 +56,45 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1];
   try {
-    save(dir, "min-jerk.csv", sample({"x", "y", "z"}, 1.2, 200, [](double s, double* y) {
-           y[0] = 0.30 + 0.40 * m(s);
-           y[1] = -0.10 + 0.25 * m(s);
-           y[2] = 0.50 - 0.15 * m(s);
-         }),
+    save(dir, "min-jerk.csv",
+         sample({"x", "y", "z"}, 1.2, 200,
+                [](double s, double* y) {
+                  y[0] = 0.30 + 0.40 * m(s);
+                  y[1] = -0.10 + 0.25 * m(s);
+                  y[2] = 0.50 - 0.15 * m(s);
+                }),
          "minimum-jerk reach, 3 DOF task space, 1.2 s at 200 Hz");
-    save(dir, "overshoot.csv", sample({"x", "z"}, 1.0, 250, [](double s, double* y) {
-           y[0] = 0.2 + 0.5 * (m(s) + 0.45 * bump(s) * s);
-           y[1] = 0.1 + 0.3 * m(s) - 0.08 * bump(s);
-         }),
-         "reach that overshoots its goal by about a quarter of its range and returns, 1.0 s at 250 Hz");
-    save(dir, "sine-ramp.csv", sample({"x", "y"}, 2.0, 200, [](double s, double* y) {
-           y[0] = 0.6 * m(s) + 0.08 * std::sin(6 * pi * s) * bump(s);
-           y[1] = -0.3 * m(s) + 0.05 * std::sin(4 * pi * s) * bump(s);
-         }),
-         "three (x) and two (y) sine periods on a smooth ramp, windowed to start and end at rest, 2.0 s at 200 Hz");
+    save(dir, "overshoot.csv",
+         sample({"x", "z"}, 1.0, 250,
+                [](double s, double* y) {
+                  y[0] = 0.2 + 0.5 * (m(s) + 0.45 * bump(s) * s);
+                  y[1] = 0.1 + 0.3 * m(s) - 0.08 * bump(s);
+                }),
+         "reach that overshoots its goal by about a quarter of its range and returns, 1.0 s at 250 "
+         "Hz");
+    save(dir, "sine-ramp.csv",
+         sample({"x", "y"}, 2.0, 200,
+                [](double s, double* y) {
+                  y[0] = 0.6 * m(s) + 0.08 * std::sin(6 * pi * s) * bump(s);
+                  y[1] = -0.3 * m(s) + 0.05 * std::sin(4 * pi * s) * bump(s);
+                }),
+         "three (x) and two (y) sine periods on a smooth ramp, windowed to start and end at rest, "
+         "2.0 s at 200 Hz");
     // A 7-DOF PA-10 joint motion at the robot's 500 Hz control rate: each joint
     // moves through a via point, and positions are quantised to 2e-5 rad as an
     // encoder would report them.
     const double start[7] = {0.0, -0.3, 0.0, 1.2, 0.0, 0.5, 0.0};
     const double via[7] = {0.4, 0.2, -0.2, 0.6, 0.3, -0.2, 0.5};
     const double goal[7] = {0.9, 0.1, 0.1, 1.4, -0.2, 0.3, 1.1};
-    save(dir, "joints-7dof-500hz.csv", sample({"s1", "s2", "s3", "e1", "e2", "w1", "w2"}, 2.0, 500, [&](double s, double* y) {
-           for (int j = 0; j < 7; ++j) {
-             const double direct = start[j] + (goal[j] - start[j]) * m(s);
-             const double through = via[j] - (start[j] + (goal[j] - start[j]) * 0.5);
-             y[j] = std::round((direct + through * bump(s)) / 2e-5) * 2e-5;
-           }
-         }),
+    save(dir, "joints-7dof-500hz.csv",
+         sample({"s1", "s2", "s3", "e1", "e2", "w1", "w2"}, 2.0, 500,
+                [&](double s, double* y) {
+                  for (int j = 0; j < 7; ++j) {
+                    const double direct = start[j] + (goal[j] - start[j]) * m(s);
+                    const double through = via[j] - (start[j] + (goal[j] - start[j]) * 0.5);
+                    y[j] = std::round((direct + through * bump(s)) / 2e-5) * 2e-5;
+                  }
+                }),
          "7-DOF joint recording (rad), 2.0 s at 500 Hz, via points, 2e-5 rad encoder quantisation");
     // Motion capture: a noise-free truth and the same with 5 mm Gaussian noise (seed 5).
     auto capture = [](double s, double* y) {
@@ -97,7 +108,8 @@ int main(int argc, char** argv) {
     for (Eigen::Index i = 0; i < noisy.rows(); ++i)
       for (Eigen::Index j = 1; j < noisy.cols(); ++j) noisy.data(i, j) += 0.005 * rng.normal();
     save(dir, "noisy-5mm.truth.csv", truth, "noise-free truth of noisy-5mm.csv, 1.5 s at 200 Hz");
-    save(dir, "noisy-5mm.csv", noisy, "motion capture with 5 mm Gaussian noise per axis (seed 5), 1.5 s at 200 Hz");
+    save(dir, "noisy-5mm.csv", noisy,
+         "motion capture with 5 mm Gaussian noise per axis (seed 5), 1.5 s at 200 Hz");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make-demos: %s\n", e.what());
     return 1;

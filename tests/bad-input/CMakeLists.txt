@@ -5,7 +5,8 @@ file(GLOB bad_input_entries LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURC
 foreach(tool IN LISTS bad_input_entries)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${tool})
     add_test(NAME bad-input.${tool} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${tool})
-    set_tests_properties(bad-input.${tool} PROPERTIES ENVIRONMENT "${DMPTK_TEST_ENV}" LABELS bad-input)
+    set_tests_properties(bad-input.${tool} PROPERTIES
+                         ENVIRONMENT "${DMPTK_TEST_ENV}" LABELS bad-input)
   endif()
 endforeach()
 add_test(NAME bad-input.binary-cases-current

@@ -23,7 +23,8 @@ endforeach()
 
 if(DMPTK_TOOLS)
   list(GET DMPTK_TOOLS 0 first_tool)
-  add_test(NAME man-selftest COMMAND sh ${DMPTK_MAN_SCRIPTS}/selftest.sh ${first_tool} ${DMPTK_MAN_DIR})
+  add_test(NAME man-selftest
+           COMMAND sh ${DMPTK_MAN_SCRIPTS}/selftest.sh ${first_tool} ${DMPTK_MAN_DIR})
   list(APPEND man_tests man-selftest)
 endif()
 

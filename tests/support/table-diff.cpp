@@ -50,14 +50,17 @@ int main(int argc, char** argv) {
   double rel = 1e-9, tol = 1e-12;
   for (int i = 3; i + 1 < argc; i += 2) {
     std::string o = argv[i];
-    if (o == "--rel") rel = std::atof(argv[i + 1]);
-    else if (o == "--abs") tol = std::atof(argv[i + 1]);
+    if (o == "--rel")
+      rel = std::atof(argv[i + 1]);
+    else if (o == "--abs")
+      tol = std::atof(argv[i + 1]);
   }
   const auto expected = lines_of(argv[1]), actual = lines_of(argv[2]);
   const std::size_t n = std::max(expected.size(), actual.size());
   for (std::size_t i = 0; i < n; ++i) {
     if (i >= expected.size() || i >= actual.size()) {
-      std::fprintf(stderr, "table-diff: line %zu: %s has no such line\n", i + 1, i >= expected.size() ? "expected" : "actual");
+      std::fprintf(stderr, "table-diff: line %zu: %s has no such line\n", i + 1,
+                   i >= expected.size() ? "expected" : "actual");
       return 1;
     }
     if (expected[i] == actual[i]) continue;
@@ -69,8 +72,8 @@ int main(int argc, char** argv) {
       same = number(e[j], x) && number(a[j], y) && std::abs(y - x) <= tol + rel * std::abs(x);
     }
     if (!same) {
-      std::fprintf(stderr, "table-diff: line %zu differs\n  expected: %.200s\n  actual:   %.200s\n", i + 1,
-                   expected[i].c_str(), actual[i].c_str());
+      std::fprintf(stderr, "table-diff: line %zu differs\n  expected: %.200s\n  actual:   %.200s\n",
+                   i + 1, expected[i].c_str(), actual[i].c_str());
       return 1;
     }
   }

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
       const double rms = std::sqrt(sum / static_cast<double>(truth.samples()));
       const double range = truth.y.col(d).maxCoeff() - truth.y.col(d).minCoeff();
       const double percent = 100 * rms / range;
-      std::printf("%s rms=%.6g range=%.6g percent=%.4f\n", truth.dofs[d].c_str(), rms, range, percent);
+      std::printf("%s rms=%.6g range=%.6g percent=%.4f\n", truth.dofs[d].c_str(), rms, range,
+                  percent);
       ok = ok && percent <= limit;
     }
     return ok ? 0 : 1;

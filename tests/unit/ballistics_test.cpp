@@ -29,7 +29,8 @@ TEST(Ballistics, ThrowDownwardsAndFromBelowThePlane) {
   const PlaneCrossing down = plane_crossing(Vector3d(0, 0, 1), Vector3d(1, 0, -30), o);
   ASSERT_TRUE(down.found);
   EXPECT_NEAR(1 - 30 * down.time - 0.5 * standard_gravity * down.time * down.time, 0, 1e-12);
-  EXPECT_FALSE(plane_crossing(Vector3d(0, 0, -1), Vector3d(1, 0, 1), o).found);  // never reaches z = 0
+  EXPECT_FALSE(
+      plane_crossing(Vector3d(0, 0, -1), Vector3d(1, 0, 1), o).found);  // never reaches z = 0
   o.plane_height = -2;
   EXPECT_TRUE(plane_crossing(Vector3d(0, 0, -1), Vector3d(1, 0, 1), o).found);
 }

@@ -15,7 +15,8 @@ const double g = standard_gravity;
 TEST(Camera, NoiseFreeFramesLieOnTheParabolaAtTheFrameTimes) {
   Rng rng(7);
   const double release = 0.2537, flight = 0.9;
-  const Observations seen = observe_flight(p0, v0, release, flight, FlightOptions{}, CameraOptions{}, rng);
+  const Observations seen =
+      observe_flight(p0, v0, release, flight, FlightOptions{}, CameraOptions{}, rng);
   // Frames k/120 within [release, release + flight]: k = 31 .. 138.
   ASSERT_EQ(seen.t.size(), 138 - 31 + 1);
   for (Eigen::Index i = 0; i < seen.t.size(); ++i) {
@@ -36,7 +37,8 @@ TEST(Camera, NoiseDropoutsAndOutliersHaveTheirRates) {
   Rng rng(11);
   const double flight = 20;  // 20001 frames (a long flight: statistics only)
   FlightOptions long_flight;
-  const Observations seen = observe_flight(p0, Vector3d(0, 0, 0), 0, flight, long_flight, camera, rng);
+  const Observations seen =
+      observe_flight(p0, Vector3d(0, 0, 0), 0, flight, long_flight, camera, rng);
   const double frames = 20001;
   const double kept = static_cast<double>(seen.t.size()) / frames;
   EXPECT_NEAR(kept, 0.8, 4 * std::sqrt(0.2 * 0.8 / frames));

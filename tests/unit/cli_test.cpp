@@ -25,16 +25,21 @@ TEST(Cli, LibraryMessagesNameTheToolsOptions) {
     EXPECT_EQ(std::string(e.what()), "the target names column 'x' twice");  // the library's words
     EXPECT_EQ(cli::shown(e.message()), "--target names column 'x' twice");  // the tool's
   }
-  EXPECT_EQ(cli::shown("no " + parameter("env-timeout", "timeout") + " here"), "no --env-timeout here");
+  EXPECT_EQ(cli::shown("no " + parameter("env-timeout", "timeout") + " here"),
+            "no --env-timeout here");
   EXPECT_EQ(cli::shown("plain"), "plain");
 }
 
 TEST(Cli, NumbersAndRanges) {
   EXPECT_EQ(cli::parse_int("--basis", "25", 1, 100), 25);
-  EXPECT_EQ(usage_of([] { cli::parse_int("--basis", "0", 1, 100); }), "--basis must be a whole number from 1 to 100, not 0");
-  EXPECT_EQ(usage_of([] { cli::parse_int("--basis", "2.5", 1, 100); }), "--basis must be a whole number from 1 to 100, not 2.5");
-  EXPECT_EQ(usage_of([] { cli::parse_int("--basis", "1e9", 1, 100); }), "--basis must be a whole number from 1 to 100, not 1e9");
-  EXPECT_EQ(usage_of([] { cli::parse_positive("--dt", "-0.1"); }), "--dt must be positive, not -0.1");
+  EXPECT_EQ(usage_of([] { cli::parse_int("--basis", "0", 1, 100); }),
+            "--basis must be a whole number from 1 to 100, not 0");
+  EXPECT_EQ(usage_of([] { cli::parse_int("--basis", "2.5", 1, 100); }),
+            "--basis must be a whole number from 1 to 100, not 2.5");
+  EXPECT_EQ(usage_of([] { cli::parse_int("--basis", "1e9", 1, 100); }),
+            "--basis must be a whole number from 1 to 100, not 1e9");
+  EXPECT_EQ(usage_of([] { cli::parse_positive("--dt", "-0.1"); }),
+            "--dt must be positive, not -0.1");
   EXPECT_EQ(usage_of([] { cli::parse_double("--dt", "x"); }), "--dt: 'x' is not a number");
 }
 
@@ -43,8 +48,10 @@ TEST(Cli, Assignments) {
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[1].first, "e1");
   EXPECT_EQ(a[1].second, -2);
-  EXPECT_EQ(usage_of([] { cli::parse_assignments("--goal", "x"); }), "--goal takes NAME=VALUE, not 'x'");
-  EXPECT_EQ(usage_of([] { cli::parse_assignments("--goal", "1x=2"); }), "--goal: '1x' is not a valid name");
+  EXPECT_EQ(usage_of([] { cli::parse_assignments("--goal", "x"); }),
+            "--goal takes NAME=VALUE, not 'x'");
+  EXPECT_EQ(usage_of([] { cli::parse_assignments("--goal", "1x=2"); }),
+            "--goal: '1x' is not a valid name");
 }
 
 TEST(Cli, RunMapsErrorsToStatus) {
@@ -53,5 +60,8 @@ TEST(Cli, RunMapsErrorsToStatus) {
   EXPECT_EQ(cli::run("t", []() -> int { throw_data("f:1", "bad"); }), 1);
   EXPECT_EQ(cli::run("t", []() -> int { throw std::runtime_error("x"); }), 1);
   EXPECT_EQ(cli::parse_choice("--m", "ls", {"lwr", "ls"}), 1);
-  EXPECT_EQ(usage_of([] { cli::parse_choice("--m", "x", {"lwr", "ls"}); }), "--m must be lwr|ls, not 'x'");
+  EXPECT_EQ(usage_of([] {
+              cli::parse_choice("--m", "x", {"lwr", "ls"});
+            }),
+            "--m must be lwr|ls, not 'x'");
 }

@@ -57,7 +57,8 @@ TEST(Cmaes, ScaleSetsTheCoordinates) {
   // Minimising sum ((x_i / s_i) - 1)^2 with scale s: the same search as the unit problem.
   Eigen::VectorXd scale(3);
   scale << 1, 100, 0.01;
-  Cmaes a(Eigen::VectorXd::Zero(3), scale, 0.5, 0, 4), b(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3), 0.5, 0, 4);
+  Cmaes a(Eigen::VectorXd::Zero(3), scale, 0.5, 0, 4),
+      b(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3), 0.5, 0, 4);
   for (int k = 0; k < 60; ++k) {
     const Eigen::VectorXd xa = a.ask(), xb = b.ask();
     EXPECT_NEAR((xa.cwiseQuotient(scale) - xb).norm(), 0, 1e-12);

@@ -66,7 +66,8 @@ TEST(Cup, SlackStringMeansFreeFlightAndWallsStopTheBall) {
   EXPECT_NEAR(b.p.x(), free.p.x() + 0.2 * t, 1e-9);
   EXPECT_NEAR(b.p.y(), 0.2 - 0.5 * w.gravity * t * t, 1e-9);
   // ... into the cup, where it comes to rest on the bottom.
-  for (long i = 0; i < std::lround(4.0 / w.step); ++i) b = cup_step(b, Vector2d::Zero(), Vector2d::Zero(), w);
+  for (long i = 0; i < std::lround(4.0 / w.step); ++i)
+    b = cup_step(b, Vector2d::Zero(), Vector2d::Zero(), w);
   EXPECT_GT(b.p.y(), -w.bottom_depth);
   EXPECT_LT(b.p.y(), -w.bottom_depth + w.wall_radius + w.ball_radius + 1e-3);
   EXPECT_LT(std::abs(b.p.x()), w.rim_half_width);
@@ -74,7 +75,8 @@ TEST(Cup, SlackStringMeansFreeFlightAndWallsStopTheBall) {
 
 TEST(Cup, AStillCupMissesShortByTheHeightTheBallLacks) {
   CupWorld w;
-  Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(11, 0, 1), x = Eigen::VectorXd::Zero(11), z = Eigen::VectorXd::Ones(11);
+  Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(11, 0, 1), x = Eigen::VectorXd::Zero(11),
+                  z = Eigen::VectorXd::Ones(11);
   std::vector<CupSample> trace;
   const CupOutcome o = simulate_cup(t, x, z, w, &trace);
   EXPECT_FALSE(o.caught);
@@ -92,14 +94,16 @@ TEST(Cup, TheShortAndLongSwingsMissOppositeWaysAndTheirMeanCatches) {
   swing.back = cup_swing_long;
   const Trajectory long_swing = cup_swing(swing);
   std::vector<CupSample> trace;
-  const CupOutcome s = simulate_cup(short_swing.t, short_swing.y.col(0), short_swing.y.col(1), w, &trace);
+  const CupOutcome s =
+      simulate_cup(short_swing.t, short_swing.y.col(0), short_swing.y.col(1), w, &trace);
   const CupOutcome l = simulate_cup(long_swing.t, long_swing.y.col(0), long_swing.y.col(1), w);
   EXPECT_FALSE(s.caught);
   EXPECT_FALSE(l.caught);
   EXPECT_LT(s.miss, -0.05);  // beyond the rim's half width: a clear miss each way
   EXPECT_GT(l.miss, 0.05);
   // The string is never longer than the rope along the whole swing.
-  for (const CupSample& c : trace) EXPECT_LE((c.ball - (c.cup + Vector2d(0, -w.anchor_depth))).norm(), w.rope + 1e-6);
+  for (const CupSample& c : trace)
+    EXPECT_LE((c.ball - (c.cup + Vector2d(0, -w.anchor_depth))).norm(), w.rope + 1e-6);
   // The mean of the two demonstrations, sample by sample (what a learner would interpolate).
   const Eigen::MatrixXd mean = (short_swing.y + long_swing.y) / 2;
   const CupOutcome m = simulate_cup(short_swing.t, mean.col(0), mean.col(1), w);

@@ -35,7 +35,8 @@ TEST(Differentiate, EvenGridFastPathAgreesWithGeneralPath) {
   const int n = 100;
   Eigen::VectorXd even = Eigen::VectorXd::LinSpaced(n, 0, 1);
   Eigen::VectorXd nudged = even;
-  for (int i = 1; i < n; i += 2) nudged[i] += 1e-5 * (1.0 / (n - 1));  // above the 1e-6 evenness threshold
+  for (int i = 1; i < n; i += 2)
+    nudged[i] += 1e-5 * (1.0 / (n - 1));  // above the 1e-6 evenness threshold
   Eigen::MatrixXd y(n, 1), y2(n, 1);
   for (int i = 0; i < n; ++i) {
     y(i, 0) = std::sin(3 * even[i]);

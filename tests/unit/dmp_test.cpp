@@ -19,7 +19,8 @@ TEST(Basis, CentresAndWidthsFollowTheDocumentedRule) {
   EXPECT_DOUBLE_EQ(b.widths()[0], 1.0 / (gap * gap));
   EXPECT_DOUBLE_EQ(b.widths()[4], b.widths()[3]);
   // The centres are equally spaced in time: x(t_k) = c_k for t_k = (k-1) tau / (N-1).
-  for (int k = 0; k < 5; ++k) EXPECT_NEAR(phase(k * 0.25 * 3.0, 3.0, c.alpha_x), b.centres()[k], 1e-15);
+  for (int k = 0; k < 5; ++k)
+    EXPECT_NEAR(phase(k * 0.25 * 3.0, 3.0, c.alpha_x), b.centres()[k], 1e-15);
 }
 
 TEST(Basis, NormalisedActivationsSumToOneAndDerivativeMatchesDifferences) {
@@ -105,11 +106,15 @@ TEST(DmpTable, ColumnOrderDoesNotMatterAndConstantsDefault) {
 
 TEST(DmpTable, ErrorsSayWhatIsMissing) {
   EXPECT_EQ(error_of("y0.x,g.x,w1.x\n0,1,0\n"), "in:1: dmp table has no tau column");
-  EXPECT_EQ(error_of("tau,y0.x,g.x,w1.x,w3.x\n1,0,1,0,0\n"), "in:1: weights of DOF 'x' are not numbered 1..2");
-  EXPECT_EQ(error_of("# basis=3\ntau,y0.x,g.x,w1.x\n1,0,1,0\n"), "in:2: metadata basis=3 but the table has 1 weights per DOF");
+  EXPECT_EQ(error_of("tau,y0.x,g.x,w1.x,w3.x\n1,0,1,0,0\n"),
+            "in:1: weights of DOF 'x' are not numbered 1..2");
+  EXPECT_EQ(error_of("# basis=3\ntau,y0.x,g.x,w1.x\n1,0,1,0\n"),
+            "in:2: metadata basis=3 but the table has 1 weights per DOF");
   EXPECT_EQ(error_of("tau,y0.x,g.x,w1.x\n0,0,1,0\n"), "in:1 (row 1): tau must be positive");
-  EXPECT_EQ(error_of("# kind=trajectory\nt,x\n0,1\n"), "in:2: expected a table of kind=dmp, got kind=trajectory");
+  EXPECT_EQ(error_of("# kind=trajectory\nt,x\n0,1\n"),
+            "in:2: expected a table of kind=dmp, got kind=trajectory");
   EXPECT_EQ(error_of("# forcing_scale=amplitude\ntau,y0.x,g.x,w1.x\n1,1,1,0\n"),
             "in:2 (row 1): forcing_scale=amplitude needs g != y0 (DOF 'x')");
-  EXPECT_EQ(error_of("tau,y0.x,g.x,w1.x,w1.y\n1,0,1,0,0\n"), "in:1: weight columns for 'y' have no matching y0.y");
+  EXPECT_EQ(error_of("tau,y0.x,g.x,w1.x,w1.y\n1,0,1,0,0\n"),
+            "in:1: weight columns for 'y' have no matching y0.y");
 }

@@ -48,14 +48,18 @@ const char* echo_env = "sed -u -n -e '1i x' -e '/^$/c 1'";
 TEST(Environment, SoakOf100000Rollouts) {
   Environment env(echo_env, 10);
   const Table trajectory = small_trajectory();
-  for (int i = 0; i < 1000; ++i) ASSERT_EQ(env.roll_out(trajectory)[0], 1);  // warm: buffers at their size
+  for (int i = 0; i < 1000; ++i)
+    ASSERT_EQ(env.roll_out(trajectory)[0], 1);  // warm: buffers at their size
   const long fds = open_descriptors(), rss = resident_kib();
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 100000; ++i) ASSERT_EQ(env.roll_out(trajectory)[0], 1);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const long grown = resident_kib() - rss;
-  std::printf("100000 roll-outs in %.2f s (%.1f us each); resident memory %+ld KiB, descriptors %ld -> %ld\n", seconds,
-              seconds * 10, grown, fds, open_descriptors());
+  std::printf(
+      "100000 roll-outs in %.2f s (%.1f us each); resident memory %+ld KiB, descriptors %ld -> "
+      "%ld\n",
+      seconds, seconds * 10, grown, fds, open_descriptors());
   EXPECT_EQ(open_descriptors(), fds);
   EXPECT_EQ(env.rollouts(), 101000);
 #if !defined(__SANITIZE_ADDRESS__)

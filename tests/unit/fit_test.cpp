@@ -1,5 +1,5 @@
-#include "dmptk/core/error.hpp"
 #include "dmptk/dmp/fit.hpp"
+#include "dmptk/core/error.hpp"
 #include "dmptk/core/rng.hpp"
 #include "dmptk/dmp/integrator.hpp"
 
@@ -57,7 +57,8 @@ TEST(Fit, TauY0AndGoalComeFromTheDemonstration) {
 
 TEST(Fit, EveryMethodReproducesASmoothDemonstration) {
   const Trajectory d = demo();
-  for (auto [method, bound] : {std::pair{FitMethod::lwr, 1e-2}, {FitMethod::ls, 1e-4}, {FitMethod::ceres, 1e-4}}) {
+  for (auto [method, bound] :
+       {std::pair{FitMethod::lwr, 1e-2}, {FitMethod::ls, 1e-4}, {FitMethod::ceres, 1e-4}}) {
     FitOptions o;
     o.method = method;
     EXPECT_LT(worst_relative_rms(fit_dmp(d, o), d), bound) << to_string(method);
@@ -84,7 +85,8 @@ TEST(Fit, CeresIsRobustToOutliersWhereLeastSquaresIsNot) {
   Rng rng(11);
   for (Eigen::Index i = 0; i < noisy.samples(); ++i)
     for (int d = 0; d < 2; ++d) noisy.y(i, d) += 0.002 * rng.normal();
-  for (Eigen::Index i = 20; i < noisy.samples() - 1; i += 37) noisy.y(i, 0) += 0.05;  // marker swaps
+  for (Eigen::Index i = 20; i < noisy.samples() - 1; i += 37)
+    noisy.y(i, 0) += 0.05;  // marker swaps
   FitOptions ls, robust;
   robust.method = FitMethod::ceres;
   const double e_ls = worst_relative_rms(fit_dmp(noisy, ls), truth);

@@ -2,8 +2,8 @@
 // durations and sample grids every example's normal matrix is the same, so the
 // weights G(Z, q) gives are the kernel-weighted mean of the weights dmp-fit
 // gives each example alone (an independent route through fit_dmp).
-#include "dmptk/core/error.hpp"
 #include "dmptk/generalize/generalize.hpp"
+#include "dmptk/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -72,7 +72,8 @@ TEST(Generalize, AtAnExampleQueryTheGoalStartAndReleaseAreThatExamples) {
     }
     ASSERT_EQ(out.dmp.parameters.size(), 1u);
     EXPECT_EQ(out.dmp.parameters[0].first, "release");
-    EXPECT_NEAR(out.dmp.parameters[0].second, std::stod(e.trajectory.metadata[0].second), 0.01) << e.id;
+    EXPECT_NEAR(out.dmp.parameters[0].second, std::stod(e.trajectory.metadata[0].second), 0.01)
+        << e.id;
   }
 }
 

@@ -16,19 +16,21 @@ using namespace dmptk;
 namespace {
 
 // Explicit formulas of Rasmussen and Williams (eqs. 2.25, 2.30), by LU.
-Eigen::MatrixXd explicit_k(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const GpHyperparameters& h) {
+Eigen::MatrixXd explicit_k(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                           const GpHyperparameters& h) {
   Eigen::MatrixXd k(a.rows(), b.rows());
   for (Eigen::Index i = 0; i < a.rows(); ++i)
     for (Eigen::Index j = 0; j < b.rows(); ++j) {
       double r2 = 0;
-      for (Eigen::Index d = 0; d < a.cols(); ++d) r2 += std::pow((a(i, d) - b(j, d)) / h.length[d], 2);
+      for (Eigen::Index d = 0; d < a.cols(); ++d)
+        r2 += std::pow((a(i, d) - b(j, d)) / h.length[d], 2);
       k(i, j) = h.signal_variance * std::exp(-r2 / 2);
     }
   return k;
 }
 
-double explicit_log_likelihood(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const GpHyperparameters& h,
-                               double jitter) {
+double explicit_log_likelihood(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                               const GpHyperparameters& h, double jitter) {
   Eigen::MatrixXd k = explicit_k(x, x, h);
   k.diagonal().array() += h.noise_variance + jitter * h.signal_variance;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(k);
@@ -74,10 +76,11 @@ TEST(Gp, GradientMatchesFiniteDifferences) {
       if (i == 3) k.noise_variance *= std::exp(s);
       return GaussianProcess::log_marginal_likelihood(x2, d.y, k, 1e-8, nullptr);
     };
-    EXPECT_NEAR(g[i], (shifted(e) - shifted(-e)) / (2 * e), 1e-5 * std::max(1.0, std::abs(g[i]))) << "parameter " << i;
+    EXPECT_NEAR(g[i], (shifted(e) - shifted(-e)) / (2 * e), 1e-5 * std::max(1.0, std::abs(g[i])))
+        << "parameter " << i;
   }
-  EXPECT_NEAR(GaussianProcess::log_marginal_likelihood(x2, d.y, h, 1e-8, nullptr), explicit_log_likelihood(x2, d.y, h, 1e-8),
-              1e-9);
+  EXPECT_NEAR(GaussianProcess::log_marginal_likelihood(x2, d.y, h, 1e-8, nullptr),
+              explicit_log_likelihood(x2, d.y, h, 1e-8), 1e-9);
 }
 
 TEST(Gp, FitsTheKnownNoiseAndPredictsTheExplicitPosteriorMean) {
@@ -110,9 +113,11 @@ TEST(Gp, FitsTheKnownNoiseAndPredictsTheExplicitPosteriorMean) {
   for (double q : {0.37, 2.5, 5.01, 9.9}) {
     Eigen::MatrixXd at(1, 1);
     at(0, 0) = q;
-    const double expected = d.y.mean() + std::sqrt(scale2) * (explicit_k(at, d.x, h) * weights)(0, 0);
+    const double expected =
+        d.y.mean() + std::sqrt(scale2) * (explicit_k(at, d.x, h) * weights)(0, 0);
     EXPECT_NEAR(gp.mean(Eigen::VectorXd::Constant(1, q)), expected, 1e-9);
-    EXPECT_NEAR(gp.mean(Eigen::VectorXd::Constant(1, q)), std::sin(q) + 0.5, 0.06);  // and near the truth
+    EXPECT_NEAR(gp.mean(Eigen::VectorXd::Constant(1, q)), std::sin(q) + 0.5,
+                0.06);  // and near the truth
   }
 }
 

@@ -9,9 +9,10 @@ TEST(Hull, ThePapersQuadrilateralOfTargets) {
   Eigen::MatrixXd q(4, 2);
   q << 2.0, 0, 1.5, 0.5, 3.5, 0, 3.3, 0.5;
   EXPECT_TRUE(in_convex_hull(q, Eigen::Vector2d(2.5, 0.25), 1e-9));
-  EXPECT_TRUE(in_convex_hull(q, Eigen::Vector2d(2.0, 0.0), 1e-9));   // a vertex
-  EXPECT_TRUE(in_convex_hull(q, Eigen::Vector2d(2.4, 0.5), 1e-9));   // on an edge
-  EXPECT_FALSE(in_convex_hull(q, Eigen::Vector2d(1.6, 0.1), 1e-9));  // left of the edge (2,0)-(1.5,0.5)
+  EXPECT_TRUE(in_convex_hull(q, Eigen::Vector2d(2.0, 0.0), 1e-9));  // a vertex
+  EXPECT_TRUE(in_convex_hull(q, Eigen::Vector2d(2.4, 0.5), 1e-9));  // on an edge
+  EXPECT_FALSE(
+      in_convex_hull(q, Eigen::Vector2d(1.6, 0.1), 1e-9));  // left of the edge (2,0)-(1.5,0.5)
   EXPECT_FALSE(in_convex_hull(q, Eigen::Vector2d(2.5, -0.01), 1e-9));
   EXPECT_FALSE(in_convex_hull(q, Eigen::Vector2d(4.0, 0.2), 1e-9));
 }

@@ -1,16 +1,16 @@
-#include "dmptk/core/error.hpp"
 #include "dmptk/core/io.hpp"
+#include "dmptk/core/error.hpp"
 #include "dmptk/core/table_io.hpp"
 
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 using namespace dmptk;
 namespace fs = std::filesystem;
@@ -72,7 +72,8 @@ TEST(Io, AtomicOutputLeavesTargetUntilCommit) {
     EXPECT_EQ(slurp(target), "old\n");
   }  // destroyed without commit
   EXPECT_EQ(slurp(target), "old\n");
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "out.csv");  // no temp left
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename(), "out.csv");  // no temp left
   {
     Output out = Output::open(target.string());
     out.write("new\n");
@@ -88,7 +89,8 @@ TEST(Io, MissingFileAndDirectoryAreDataErrors) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::data);
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/file.csv: cannot open: No such file or directory");
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/file.csv: cannot open: No such file or directory");
   }
   EXPECT_THROW(Input::open("/tmp"), Error);
   EXPECT_THROW(Output::open("/nonexistent-dir/x.csv"), Error);

@@ -1,5 +1,5 @@
-#include "dmptk/core/error.hpp"
 #include "dmptk/world/kinematics.hpp"
+#include "dmptk/core/error.hpp"
 #include "test_arm.hpp"
 
 #include <gtest/gtest.h>
@@ -40,7 +40,8 @@ TEST(Kinematics, ReadsTheChainAndItsLimits) {
 
 TEST(Kinematics, ForwardKinematicsMatchesTheHandComputation) {
   const Chain c = Chain::from_urdf(arm, "arm.urdf");
-  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -0.7, 1.1), Eigen::Vector3d(-2, 1.5, -0.4)}) {
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, -0.7, 1.1),
+                                   Eigen::Vector3d(-2, 1.5, -0.4)}) {
     const Eigen::Vector3d p = c.forward(q).translation();
     EXPECT_LT((p - by_hand(q[0], q[1], q[2])).norm(), 1e-12) << q.transpose();
   }
@@ -63,7 +64,8 @@ TEST(Kinematics, JacobianMatchesDifferencesOfForwardKinematics) {
 }
 
 TEST(Kinematics, OriginRotationsAndPrismaticJoints) {
-  // rpy = (0, 0, pi/2) turns the child frame: a prismatic joint along its x moves the tip along base y.
+  // rpy = (0, 0, pi/2) turns the child frame: a prismatic joint along its x moves the tip along
+  // base y.
   const char* slide = R"(<robot name="s"><link name="a"/><link name="b"/>
     <joint name="p" type="prismatic"><parent link="a"/><child link="b"/>
       <origin xyz="1 2 3" rpy="0 0 1.5707963267948966"/><axis xyz="1 0 0"/>
@@ -72,20 +74,27 @@ TEST(Kinematics, OriginRotationsAndPrismaticJoints) {
   Eigen::VectorXd q(1);
   q << 0.25;
   EXPECT_LT((c.forward(q).translation() - Eigen::Vector3d(1, 2.25, 3)).norm(), 1e-12);
-  EXPECT_LT((c.jacobian(q).col(0) - (Eigen::Matrix<double, 6, 1>() << 0, 1, 0, 0, 0, 0).finished()).norm(), 1e-12);
+  EXPECT_LT((c.jacobian(q).col(0) - (Eigen::Matrix<double, 6, 1>() << 0, 1, 0, 0, 0, 0).finished())
+                .norm(),
+            1e-12);
 }
 
 TEST(Kinematics, ErrorsAreOneLineAndNameTheFile) {
   EXPECT_TRUE(error_of("<robot").starts_with("test.urdf: invalid URDF: ")) << error_of("<robot");
   EXPECT_EQ(error_of("<robot").find('\n'), std::string::npos);
-  EXPECT_EQ(error_of("<robot name='x'/>"), "test.urdf: invalid URDF: No link elements found in urdf file");
+  EXPECT_EQ(error_of("<robot name='x'/>"),
+            "test.urdf: invalid URDF: No link elements found in urdf file");
   const std::string tree = R"(<robot name="t"><link name="a"/><link name="b"/><link name="c"/>
     <joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>
     <joint name="j2" type="revolute"><parent link="a"/><child link="c"/><axis xyz="0 0 1"/>
       <limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>)";
-  EXPECT_EQ(error_of(tree), "test.urdf: invalid URDF: not a serial chain: link 'a' has 2 child joints (name the tip link)");
+  EXPECT_EQ(error_of(tree),
+            "test.urdf: invalid URDF: not a serial chain: link 'a' has 2 child joints (name the "
+            "tip link)");
   EXPECT_EQ(error_of(tree, "c"), "");  // a named tip picks one branch
-  EXPECT_EQ(error_of(tree, "b"), "test.urdf: invalid URDF: no movable joints (revolute, continuous or prismatic) from 'a' to 'b'");
+  EXPECT_EQ(error_of(tree, "b"),
+            "test.urdf: invalid URDF: no movable joints (revolute, continuous or prismatic) from "
+            "'a' to 'b'");
   const std::string loop = R"(<robot name="l"><link name="a"/><link name="b"/><link name="c"/>
     <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>
     <joint name="j2" type="continuous"><parent link="b"/><child link="c"/></joint>
@@ -95,6 +104,8 @@ TEST(Kinematics, ErrorsAreOneLineAndNameTheFile) {
   EXPECT_EQ(error_of(tree, "nope"), "test.urdf: invalid URDF: no link named 'nope'");
   const std::string floating = R"(<robot name="f"><link name="a"/><link name="b"/>
     <joint name="j" type="floating"><parent link="a"/><child link="b"/></joint></robot>)";
-  EXPECT_EQ(error_of(floating), "test.urdf: invalid URDF: joint 'j' is neither revolute, continuous, prismatic nor fixed");
+  EXPECT_EQ(
+      error_of(floating),
+      "test.urdf: invalid URDF: joint 'j' is neither revolute, continuous, prismatic nor fixed");
   EXPECT_THROW(Chain::load("/nonexistent.urdf"), Error);
 }

@@ -46,7 +46,9 @@ inline Generalizer box_generalizer(const Eigen::VectorXd& low, const Eigen::Vect
 
 inline Eigen::MatrixXd box_queries(const Eigen::VectorXd& low, const Eigen::VectorXd& high) {
   if (low.size() == 1) return (Eigen::MatrixXd(2, 1) << low[0], high[0]).finished();
-  return (Eigen::MatrixXd(4, 2) << low[0], low[1], high[0], low[1], low[0], high[1], high[0], high[1]).finished();
+  return (Eigen::MatrixXd(4, 2) << low[0], low[1], high[0], low[1], low[0], high[1], high[0],
+          high[1])
+      .finished();
 }
 
 // An evaluation that records every parameter vector it was asked to execute.
@@ -63,7 +65,8 @@ struct Recorder {
 
 inline Target target_of(const std::vector<std::string>& columns, const Eigen::VectorXd& values) {
   std::vector<std::pair<std::string, double>> pairs;
-  for (std::size_t i = 0; i < columns.size(); ++i) pairs.emplace_back(columns[i], values[static_cast<Eigen::Index>(i)]);
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    pairs.emplace_back(columns[i], values[static_cast<Eigen::Index>(i)]);
   return Target::from(pairs);
 }
 

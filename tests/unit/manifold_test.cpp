@@ -13,8 +13,9 @@ using namespace dmptk::test;
 
 namespace {
 
-ManifoldResult learn(Recorder& world, const std::vector<std::string>& names, const Eigen::VectorXd& low,
-                     const Eigen::VectorXd& high, const Eigen::VectorXd& target, const Eigen::VectorXd& start,
+ManifoldResult learn(Recorder& world, const std::vector<std::string>& names,
+                     const Eigen::VectorXd& low, const Eigen::VectorXd& high,
+                     const Eigen::VectorXd& target, const Eigen::VectorXd& start,
                      const ManifoldOptions& options, Goal goal, long budget) {
   const Generalizer generalizer = box_generalizer(low, high);
   FunctionEvaluation evaluation = world.evaluation(names);
@@ -35,12 +36,13 @@ TEST(Manifold, ConstLawContractsALinearOutcomeByOneMinusAlpha) {
   ManifoldOptions o;
   o.method = ManifoldMethod::const_rate;
   o.rate = 0.5;
-  const ManifoldResult r = learn(world, {"x", "y"}, Eigen::Vector2d(0, 0), Eigen::Vector2d(4, 4), target, target, o,
-                                 Goal(1e-4), 100);
+  const ManifoldResult r = learn(world, {"x", "y"}, Eigen::Vector2d(0, 0), Eigen::Vector2d(4, 4),
+                                 target, target, o, Goal(1e-4), 100);
   const Eigen::Vector2d q_star = target - b;
   ASSERT_GE(world.asked.size(), 5u);
   for (std::size_t m = 0; m < world.asked.size(); ++m) {
-    const Eigen::Vector2d expected = q_star + std::pow(0.5, static_cast<double>(m)) * (target - q_star);
+    const Eigen::Vector2d expected =
+        q_star + std::pow(0.5, static_cast<double>(m)) * (target - q_star);
     EXPECT_NEAR((world.asked[m] - expected).norm(), 0, 1e-12) << "roll-out " << m + 1;
   }
   // |e_m| = 0.5^m |b| <= 1e-4 first at m = 12.
@@ -63,10 +65,10 @@ TEST(Manifold, FiniteDifferencesOfTheRewardGiveTheClosedFormFirstStep) {
   o.method = ManifoldMethod::fd;
   o.rate = 1;
   o.perturbation = 0.02;
-  const Eigen::VectorXd low = Eigen::VectorXd::Constant(1, 0), high = Eigen::VectorXd::Constant(1, 4);
-  const ManifoldResult r =
-      learn(world, {"x"}, low, high, Eigen::VectorXd::Constant(1, target), Eigen::VectorXd::Constant(1, q0), o,
-            Goal(1e-3), 4);
+  const Eigen::VectorXd low = Eigen::VectorXd::Constant(1, 0),
+                        high = Eigen::VectorXd::Constant(1, 4);
+  const ManifoldResult r = learn(world, {"x"}, low, high, Eigen::VectorXd::Constant(1, target),
+                                 Eigen::VectorXd::Constant(1, q0), o, Goal(1e-3), 4);
   const double h = 0.02 * 4, e0 = target - b - q0;
   ASSERT_EQ(world.asked.size(), 4u);
   EXPECT_DOUBLE_EQ(world.asked[0][0], q0);
@@ -83,10 +85,14 @@ TEST(Manifold, FiniteDifferencesOfTheRewardGiveTheClosedFormFirstStep) {
 TEST(Manifold, SecantIsExactOnALinearOutcomeAfterOneBroydenUpdate) {
   const double a = 1.6, b = -0.3, target = 2.0;
   Recorder world;
-  world.outcome = [&](const Eigen::VectorXd& q) { return Eigen::VectorXd::Constant(1, a * q[0] + b); };
-  const Eigen::VectorXd low = Eigen::VectorXd::Constant(1, 0), high = Eigen::VectorXd::Constant(1, 4);
-  const ManifoldResult r = learn(world, {"x"}, low, high, Eigen::VectorXd::Constant(1, target),
-                                 Eigen::VectorXd::Constant(1, target), ManifoldOptions{}, Goal(1e-12), 10);
+  world.outcome = [&](const Eigen::VectorXd& q) {
+    return Eigen::VectorXd::Constant(1, a * q[0] + b);
+  };
+  const Eigen::VectorXd low = Eigen::VectorXd::Constant(1, 0),
+                        high = Eigen::VectorXd::Constant(1, 4);
+  const ManifoldResult r =
+      learn(world, {"x"}, low, high, Eigen::VectorXd::Constant(1, target),
+            Eigen::VectorXd::Constant(1, target), ManifoldOptions{}, Goal(1e-12), 10);
   ASSERT_EQ(world.asked.size(), 3u);
   const double q1 = target + (target - (a * target + b));
   EXPECT_NEAR(world.asked[1][0], q1, 1e-12);
@@ -103,8 +109,9 @@ TEST(Manifold, SecantSolvesA2DLinearOutcomeWithinFourUpdates) {
   const Eigen::Vector2d b(0.1, -0.2), target(0.5, 0.3);
   Recorder world;
   world.outcome = [&](const Eigen::VectorXd& q) { return Eigen::VectorXd(A * q + b); };
-  const ManifoldResult r = learn(world, {"x", "y"}, Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, 10), target,
-                                 target, ManifoldOptions{}, Goal(1e-9), 100);
+  const ManifoldResult r =
+      learn(world, {"x", "y"}, Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, 10), target, target,
+            ManifoldOptions{}, Goal(1e-9), 100);
   EXPECT_TRUE(r.reached);
   EXPECT_LE(r.updates, 4);
   EXPECT_NEAR((r.query - A.inverse() * (target - b)).norm(), 0, 1e-8);
@@ -113,11 +120,14 @@ TEST(Manifold, SecantSolvesA2DLinearOutcomeWithinFourUpdates) {
 // A query that leaves the examples' hull is projected back onto it.
 TEST(Manifold, QueriesStayInTheExamplesHull) {
   Recorder world;
-  world.outcome = [&](const Eigen::VectorXd& q) { return Eigen::VectorXd(q - Eigen::Vector2d(3, 3)); };
+  world.outcome = [&](const Eigen::VectorXd& q) {
+    return Eigen::VectorXd(q - Eigen::Vector2d(3, 3));
+  };
   ManifoldOptions o;
   o.method = ManifoldMethod::const_rate;
-  const ManifoldResult r = learn(world, {"x", "y"}, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1),
-                                 Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, 0.5), o, Goal(1e-6), 5);
+  const ManifoldResult r =
+      learn(world, {"x", "y"}, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1),
+            Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, 0.5), o, Goal(1e-6), 5);
   for (const Eigen::VectorXd& q : world.asked) {
     EXPECT_GE(q.minCoeff(), -1e-12);
     EXPECT_LE(q.maxCoeff(), 1 + 1e-12);

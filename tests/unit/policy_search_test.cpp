@@ -43,7 +43,8 @@ Outcome learn_weights(PolicyMethod method, long budget, double precision) {
   FunctionEvaluation evaluation = world.evaluation(columns);
   Search::Options so;
   so.max_rollouts = budget;
-  Search search(evaluation, target_of(columns, theta_star), Goal(precision), layout.names(), RolloutLog(), so);
+  Search search(evaluation, target_of(columns, theta_star), Goal(precision), layout.names(),
+                RolloutLog(), so);
   PolicySearchOptions o;
   o.method = method;
   o.seed = 7;
@@ -92,12 +93,14 @@ TEST(PolicySearch, PowerLearnsTheGoalThroughTheTrajectory) {
   const Dmp start = flat_dmp(5);
   const ThetaLayout layout(start, {"g"});
   FunctionEvaluation evaluation({"end"}, [](const Table& trajectory) {
-    return Eigen::VectorXd::Constant(1, trajectory.data(trajectory.rows() - 1, trajectory.require_column("x")));
+    return Eigen::VectorXd::Constant(
+        1, trajectory.data(trajectory.rows() - 1, trajectory.require_column("x")));
   });
   Search::Options so;
   so.max_rollouts = 400;
   so.dt = 0.01;
-  Search search(evaluation, Target::from({{"end", 0.8}}), Goal(1e-3), layout.names(), RolloutLog(), so);
+  Search search(evaluation, Target::from({{"end", 0.8}}), Goal(1e-3), layout.names(), RolloutLog(),
+                so);
   const PolicySearchResult r = search_policy(start, layout, search, PolicySearchOptions{});
   EXPECT_TRUE(r.reached);
   EXPECT_EQ(evaluation.evaluations(), r.rollouts);

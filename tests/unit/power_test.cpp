@@ -1,8 +1,8 @@
 // PoWER (eq. 13) and its importance sampler: the update by hand, the choice
 // of the best roll-outs, determinism, and convergence on the sphere and
 // Rosenbrock functions.
-#include "dmptk/core/error.hpp"
 #include "dmptk/learn/power.hpp"
+#include "dmptk/core/error.hpp"
 
 #include "test_functions.hpp"
 
@@ -18,8 +18,8 @@ using test::sphere;
 
 // Runs PoWER with reward exp(-f / scale) and returns the best f seen.
 template <class F>
-double learn(F f, Eigen::VectorXd start, double sigma, PowerOptions options, int rollouts, double scale,
-             std::uint64_t seed = 1) {
+double learn(F f, Eigen::VectorXd start, double sigma, PowerOptions options, int rollouts,
+             double scale, std::uint64_t seed = 1) {
   Power power(start, Eigen::VectorXd::Constant(start.size(), sigma), options, seed);
   double best = f(start);
   power.add(start, std::max(std::exp(-best / scale), 1e-300));
@@ -60,7 +60,7 @@ TEST(Power, VarianceAdaptationIsTheWeightedSpreadClipped) {
   power.add(Eigen::Vector2d(2, 0), 1);
   power.add(Eigen::Vector2d(-2, 0.001), 1);
   power.update();
-  EXPECT_NEAR(power.sigma()[0], 2, 1e-12);   // sqrt((4 + 4) / 2)
+  EXPECT_NEAR(power.sigma()[0], 2, 1e-12);    // sqrt((4 + 4) / 2)
   EXPECT_NEAR(power.sigma()[1], 0.1, 1e-12);  // clipped from 0.0007 up to 0.1 sigma_0
 }
 
@@ -127,7 +127,8 @@ TEST(Power, ConvergesOnTheSphere) {
 
 // The banana valley from (-1, 1), f = 4, to the optimum (1, 1).
 TEST(Power, ConvergesOnRosenbrock) {
-  for (std::uint64_t seed : {1, 2}) EXPECT_LT(learn(rosenbrock, Eigen::Vector2d(-1, 1), 0.1, PowerOptions{}, 5000, 1, seed), 1e-3);
+  for (std::uint64_t seed : {1, 2})
+    EXPECT_LT(learn(rosenbrock, Eigen::Vector2d(-1, 1), 0.1, PowerOptions{}, 5000, 1, seed), 1e-3);
 }
 
 // The variance rule with one roll-out per update shrinks sigma to the spread

@@ -27,9 +27,9 @@ TEST(Rng, NormalHasUnitMomentsAndUniformIsInRange) {
     s2 += x * x;
     s4 += x * x * x * x;
   }
-  EXPECT_NEAR(s / n, 0.0, 0.01);      // 4.5 standard errors
+  EXPECT_NEAR(s / n, 0.0, 0.01);  // 4.5 standard errors
   EXPECT_NEAR(s2 / n, 1.0, 0.015);
-  EXPECT_NEAR(s4 / n, 3.0, 0.06);     // kurtosis of a normal
+  EXPECT_NEAR(s4 / n, 3.0, 0.06);  // kurtosis of a normal
   for (int i = 0; i < 1000; ++i) {
     double u = r.uniform();
     EXPECT_GE(u, 0.0);

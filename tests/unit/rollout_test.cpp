@@ -55,7 +55,8 @@ Eigen::MatrixXd reference(const Dmp& m, double duration, double dt, int substeps
   const double h = dt / substeps;
   for (int j = 1; j <= steps; ++j) {
     for (int i = 0; i < substeps; ++i) {
-      Eigen::VectorXd k1 = deriv(s), k2 = deriv(s + 0.5 * h * k1), k3 = deriv(s + 0.5 * h * k2), k4 = deriv(s + h * k3);
+      Eigen::VectorXd k1 = deriv(s), k2 = deriv(s + 0.5 * h * k1), k3 = deriv(s + 0.5 * h * k2),
+                      k4 = deriv(s + h * k3);
       s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
     }
     y.row(j) = s.segment(1, d).transpose();
@@ -63,7 +64,9 @@ Eigen::MatrixXd reference(const Dmp& m, double duration, double dt, int substeps
   return y;
 }
 
-double range_of(const Eigen::MatrixXd& y) { return (y.colwise().maxCoeff() - y.colwise().minCoeff()).maxCoeff(); }
+double range_of(const Eigen::MatrixXd& y) {
+  return (y.colwise().maxCoeff() - y.colwise().minCoeff()).maxCoeff();
+}
 
 }  // namespace
 
@@ -77,7 +80,8 @@ TEST(RollOut, ZeroForcingIsTheCriticallyDampedClosedForm) {
   o.duration = 1.2;
   o.velocities = true;
   integ.roll_out(m, o, tr);
-  const double omega = m.constants.alpha_z / 2;  // double eigenvalue -alpha_z/2 since beta_z = alpha_z/4
+  const double omega =
+      m.constants.alpha_z / 2;  // double eigenvalue -alpha_z/2 since beta_z = alpha_z/4
   for (Eigen::Index j = 0; j < tr.samples(); ++j) {
     const double s = tr.t[j] / m.tau;
     for (int d = 0; d < 2; ++d) {

@@ -98,9 +98,11 @@ TEST(Search, ToleranceGroupsAndSuccessColumn) {
     return Eigen::Vector3d(p[0], p[1], p[0] > 1 ? 1 : 0).eval();
   });
   const Target target = Target::from({{"x", 1}, {"y", 2}});
-  Search tolerant(world, target, Goal(1e-9, "", {Goal::tolerance_group({"x"}, 0.1, target),
-                                                 Goal::tolerance_group({"y"}, 0.5, target)}),
-                  {"a", "b"}, RolloutLog(), {});
+  Search tolerant(
+      world, target,
+      Goal(1e-9, "",
+           {Goal::tolerance_group({"x"}, 0.1, target), Goal::tolerance_group({"y"}, 0.5, target)}),
+      {"a", "b"}, RolloutLog(), {});
   EXPECT_TRUE(tolerant.roll_out(Eigen::Vector2d(1.05, 2.4), one_dof(), "").reached);
   Search succeeding(world, target, Goal(1e-9, "ok"), {"a", "b"}, RolloutLog(), {});
   EXPECT_FALSE(succeeding.roll_out(Eigen::Vector2d(0.9, 2), one_dof(), "").reached);
@@ -122,14 +124,17 @@ TEST(Search, TheLogIsWrittenAndReplayedOnResume) {
   std::string expected = "# kind=rollout-log\n# tool=test\nrollout,p.p,o,error,reward\n";
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const double e = std::abs(2 * ps[i] - 1);
-    expected += std::to_string(i + 1) + "," + format_number(ps[i]) + "," + format_number(2 * ps[i]) + "," +
-                format_number(e) + "," + format_number(std::exp(-e)) + "\n";
+    expected += std::to_string(i + 1) + "," + format_number(ps[i]) + "," +
+                format_number(2 * ps[i]) + "," + format_number(e) + "," +
+                format_number(std::exp(-e)) + "\n";
   }
   EXPECT_EQ(read(log.path), expected);
   // Resumed: the three are answered from the log, the fourth by the evaluation and appended.
   FunctionEvaluation world = doubling();
-  Search search(world, Target::from({{"o", 1}}), Goal(0.01), {"p"}, RolloutLog::resume(log.path, {"p"}, {}), {});
-  for (double p : ps) EXPECT_TRUE(search.roll_out(Eigen::VectorXd::Constant(1, p), dmp, "").replayed);
+  Search search(world, Target::from({{"o", 1}}), Goal(0.01), {"p"},
+                RolloutLog::resume(log.path, {"p"}, {}), {});
+  for (double p : ps)
+    EXPECT_TRUE(search.roll_out(Eigen::VectorXd::Constant(1, p), dmp, "").replayed);
   EXPECT_EQ(world.evaluations(), 0);
   EXPECT_FALSE(search.roll_out(Eigen::VectorXd::Constant(1, 0.5), dmp, "").replayed);
   EXPECT_EQ(world.evaluations(), 1);
@@ -137,30 +142,37 @@ TEST(Search, TheLogIsWrittenAndReplayedOnResume) {
   EXPECT_NE(read(log.path).find("\n4,0.5,1,0,1\n"), std::string::npos);
   // A run that asks for other parameters is not this log's.
   FunctionEvaluation other = doubling();
-  Search wrong(other, Target::from({{"o", 1}}), Goal(0.01), {"p"}, RolloutLog::resume(log.path, {"p"}, {}), {});
+  Search wrong(other, Target::from({{"o", 1}}), Goal(0.01), {"p"},
+               RolloutLog::resume(log.path, {"p"}, {}), {});
   EXPECT_NE(error_of([&] { wrong.roll_out(Eigen::VectorXd::Constant(1, 0.2), dmp, ""); })
-                .find("roll-out 1 of the log was made with other parameters (p.p = 0.1, this run asks for 0.2)"),
+                .find("roll-out 1 of the log was made with other parameters (p.p = 0.1, this run "
+                      "asks for 0.2)"),
             std::string::npos);
 }
 
 TEST(Search, ALogIsNeverOverwritten) {
   TempPath log;
   std::ofstream(log.path) << "x\n";
-  EXPECT_NE(error_of([&] { RolloutLog::create(log.path, {"p"}, {}); }).find("exists: continue it with"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { RolloutLog::create(log.path, {"p"}, {}); }).find("exists: continue it with"),
+      std::string::npos);
 }
 
 TEST(Evaluation, AFunctionsValuesAreChecked) {
   const Dmp dmp = one_dof();
-  FunctionEvaluation short_one({"a", "b"}, [](const Eigen::VectorXd&) { return Eigen::VectorXd::Zero(1).eval(); });
+  FunctionEvaluation short_one(
+      {"a", "b"}, [](const Eigen::VectorXd&) { return Eigen::VectorXd::Zero(1).eval(); });
   Search s1(short_one, Target::from({{"a", 0}}), Goal(0.1), {"p"}, RolloutLog(), {});
   EXPECT_EQ(error_of([&] { s1.roll_out(Eigen::VectorXd::Zero(1), dmp, ""); }),
             "function: it returned 1 values for the 2 outcome columns");
-  FunctionEvaluation nan({"a"}, [](const Eigen::VectorXd&) { return Eigen::VectorXd::Constant(1, NAN).eval(); });
+  FunctionEvaluation nan(
+      {"a"}, [](const Eigen::VectorXd&) { return Eigen::VectorXd::Constant(1, NAN).eval(); });
   Search s2(nan, Target::from({{"a", 0}}), Goal(0.1), {"p"}, RolloutLog(), {});
   EXPECT_EQ(error_of([&] { s2.roll_out(Eigen::VectorXd::Zero(1), dmp, ""); }),
             "function: its outcome 'a' is nan, not a finite number");
-  EXPECT_EQ(error_of([] { FunctionEvaluation({"a", "a"}, FunctionEvaluation::OfParameters{}); }),
+  EXPECT_EQ(error_of([] {
+              FunctionEvaluation({"a", "a"}, FunctionEvaluation::OfParameters{});
+            }),
             "the outcome names column 'a' twice");
 }
 
@@ -174,11 +186,15 @@ TEST(Evaluation, TheTargetMustBeInTheOutcome) {
 // Library messages name the caller's parameters by their meaning; a tool
 // renders them as its options (cli::shown; see cli_test).
 TEST(Error, ParametersAreNamedByTheirMeaning) {
-  EXPECT_EQ(error_of([] { Target::from({{"x", 1}, {"x", 2}}); }), "the target names column 'x' twice");
+  EXPECT_EQ(error_of([] {
+              Target::from({{"x", 1}, {"x", 2}});
+            }),
+            "the target names column 'x' twice");
   try {
     Target::from({{"x", 1}, {"x", 2}});
   } catch (const Error& e) {
-    EXPECT_EQ(render(e.message(), [](std::string_view key, std::string_view) { return "--" + std::string(key); }),
+    EXPECT_EQ(render(e.message(), [](std::string_view key,
+                                     std::string_view) { return "--" + std::string(key); }),
               "--target names column 'x' twice");
   }
 }

@@ -33,7 +33,8 @@ std::string write(const Table& t, TableFormat f = TableFormat::text) {
 }  // namespace
 
 TEST(Table, ReadsMetadataNotesHeaderAndRows) {
-  Table t = parse("# kind=trajectory\n# release = 0.62\n# made by hand\nt,s1,e1\n0,0.1,-2\n0.5,+3,4e-3\n");
+  Table t = parse(
+      "# kind=trajectory\n# release = 0.62\n# made by hand\nt,s1,e1\n0,0.1,-2\n0.5,+3,4e-3\n");
   EXPECT_EQ(t.meta("kind"), "trajectory");
   EXPECT_EQ(t.meta("release"), "0.62");
   ASSERT_EQ(t.notes.size(), 1u);
@@ -55,8 +56,9 @@ TEST(Table, StreamOfTablesSeparatedByBlankLines) {
 }
 
 TEST(Table, ShortestRoundTripNeverNegativeZero) {
-  for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, std::numeric_limits<double>::denorm_min(),
-                   std::numeric_limits<double>::max(), 123456789.0}) {
+  for (double v :
+       {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, std::numeric_limits<double>::denorm_min(),
+        std::numeric_limits<double>::max(), 123456789.0}) {
     std::string s = format_number(v);
     EXPECT_EQ(parse_number(s), v) << s;
   }
@@ -111,11 +113,11 @@ TEST(Table, BinaryLayoutIsAsSpecified) {
   std::string b = write(t, TableFormat::binary);
   // magic 8, version 4, meta count 4, notes count 4, column count 4, "a" 4+1, rows 8, data 8
   ASSERT_EQ(b.size(), 8u + 4 + 4 + 4 + 4 + 5 + 8 + 8);
-  EXPECT_EQ(b[8], 1);  // version 1, little endian
+  EXPECT_EQ(b[8], 1);   // version 1, little endian
   EXPECT_EQ(b[20], 1);  // one column
   EXPECT_EQ(b[24], 1);  // name length
   EXPECT_EQ(b[28], 'a');
-  EXPECT_EQ(b[29], 1);  // one row
+  EXPECT_EQ(b[29], 1);                                                          // one row
   EXPECT_EQ(b.substr(37), std::string("\x00\x00\x00\x00\x00\x00\xf0\x3f", 8));  // 1.0
 }
 
@@ -123,7 +125,8 @@ TEST(Table, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of(""), "in: empty input: no table");
   EXPECT_EQ(error_of("t,x\n0,1\n1,nan\n"), "in:3: column 'x': NaN is not allowed");
   EXPECT_EQ(error_of("t,x\n0,inf\n"), "in:2: column 'x': infinity is not allowed");
-  EXPECT_EQ(error_of("t,x\n0,1e400\n"), "in:2: column 'x': '1e400' is out of the range of a double");
+  EXPECT_EQ(error_of("t,x\n0,1e400\n"),
+            "in:2: column 'x': '1e400' is out of the range of a double");
   EXPECT_EQ(error_of("t,x\n0,abc\n"), "in:2: column 'x': 'abc' is not a number");
   EXPECT_EQ(error_of("t,x\n0,+-1\n"), "in:2: column 'x': '+-1' is not a number");
   EXPECT_EQ(error_of("t,x\n0,++1\n"), "in:2: column 'x': '++1' is not a number");
@@ -131,11 +134,15 @@ TEST(Table, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("t,x\n0\n"), "in:2: row has 1 field, header has 2");
   EXPECT_EQ(error_of("t,x\n0,1,2\n"), "in:2: row has 3 fields, header has 2");
   EXPECT_EQ(error_of("t,t\n0,1\n"), "in:1: duplicate column name 't'");
-  EXPECT_EQ(error_of("t,2x\n0,1\n"), "in:1: illegal column name '2x' (names are [A-Za-z_][A-Za-z0-9_.]*)");
+  EXPECT_EQ(error_of("t,2x\n0,1\n"),
+            "in:1: illegal column name '2x' (names are [A-Za-z_][A-Za-z0-9_.]*)");
   EXPECT_EQ(error_of("t,x\n0,1\n0,2\n"), "in:3: t is not increasing (0 after 0)");
-  EXPECT_EQ(error_of("t,x\r\n0,1\r\n"), "in:1: CRLF line end (carriage return before newline); convert the file with dos2unix");
-  EXPECT_EQ(error_of("\xEF\xBB\xBFt,x\n0,1\n"), "in:1: UTF-8 byte-order mark at the start of the input; remove it");
-  EXPECT_EQ(error_of("t,x\n0,1\n# late\n"), "in:3: comment line inside a table (comments go before the header)");
+  EXPECT_EQ(error_of("t,x\r\n0,1\r\n"),
+            "in:1: CRLF line end (carriage return before newline); convert the file with dos2unix");
+  EXPECT_EQ(error_of("\xEF\xBB\xBFt,x\n0,1\n"),
+            "in:1: UTF-8 byte-order mark at the start of the input; remove it");
+  EXPECT_EQ(error_of("t,x\n0,1\n# late\n"),
+            "in:3: comment line inside a table (comments go before the header)");
   EXPECT_EQ(error_of("# a=1\n# a=2\nt\n0\n"), "in:2: duplicate metadata key 'a'");
   EXPECT_EQ(error_of("# only comments\n"), "in:1: comment lines without a header line");
 }
@@ -154,11 +161,13 @@ TEST(Table, BinaryTruncationIsReportedPerSection) {
     ASSERT_NE(e.find("truncated in "), std::string::npos) << n << ": " << e;
     sections.push_back(e.substr(e.find("truncated in ")));
   }
-  for (const char* s : {"magic", "version", "metadata count", "metadata", "notes count", "notes", "column count",
-                        "column names", "row count", "data"})
+  for (const char* s : {"magic", "version", "metadata count", "metadata", "notes count", "notes",
+                        "column count", "column names", "row count", "data"})
     EXPECT_NE(std::find_if(sections.begin(), sections.end(),
-                           [&](const std::string& x) { return x == std::string("truncated in ") + s ||
-                                                               x.starts_with(std::string("truncated in ") + s + " "); }),
+                           [&](const std::string& x) {
+                             return x == std::string("truncated in ") + s ||
+                                    x.starts_with(std::string("truncated in ") + s + " ");
+                           }),
               sections.end())
         << s;
   std::string wrong = b;

@@ -16,7 +16,8 @@ inline Table parse_table(const std::string& text) {
 }
 
 // The message of the Error that `body` throws on the table of `text`, or "" if none.
-inline std::string error_of(const std::string& text, const std::function<void(const Table&)>& body) {
+inline std::string error_of(const std::string& text,
+                            const std::function<void(const Table&)>& body) {
   try {
     body(parse_table(text));
   } catch (const Error& e) {

@@ -1,6 +1,6 @@
 // The flat theta of stage 3: names, scales, get/set round trip and limits.
-#include "dmptk/core/error.hpp"
 #include "dmptk/dmp/theta.hpp"
+#include "dmptk/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,8 @@ Dmp two_dof() {
 
 TEST(Theta, NamesAndScalesByGroup) {
   const ThetaLayout layout(two_dof(), {"w", "g", "tau", "release"});
-  const std::vector<std::string> names = {"w1.a", "w2.a", "w3.a", "w1.b", "w2.b", "w3.b", "g.a", "g.b", "tau", "release"};
+  const std::vector<std::string> names = {"w1.a", "w2.a", "w3.a", "w1.b", "w2.b",
+                                          "w3.b", "g.a",  "g.b",  "tau",  "release"};
   EXPECT_EQ(layout.names(), names);
   Eigen::VectorXd scale(10);
   // w.a: RMS of (3, -4, 0) = 5 / sqrt(3); w.b all zero -> 1; g: max |g - y0| = 0.5; tau; |release|.
@@ -35,8 +36,8 @@ TEST(Theta, GetSetRoundTrip) {
   Dmp d = two_dof();
   const ThetaLayout layout(d, {"g", "w"});
   Eigen::VectorXd theta = layout.get(d);
-  theta[0] = 9;        // g.a
-  theta[2 + 4] = -2;   // w2.b
+  theta[0] = 9;       // g.a
+  theta[2 + 4] = -2;  // w2.b
   layout.set(theta, d);
   EXPECT_EQ(d.g[0], 9);
   EXPECT_EQ(d.w(1, 1), -2);

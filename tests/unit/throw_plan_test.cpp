@@ -1,8 +1,8 @@
 // The shipped PA-10 model and the throw planner, checked against an
 // independent forward kinematics (elementary rotations composed here, from the
 // link lengths of the URDF's comment) and the closed-form parabola.
-#include "dmptk/core/error.hpp"
 #include "dmptk/world/throw_plan.hpp"
+#include "dmptk/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -59,11 +59,13 @@ TEST(Pa10, JointsAndLimitsAreTheDocumentedOnes) {
 TEST(Pa10, ForwardKinematicsMatchesAnIndependentComposition) {
   const Chain chain = Chain::load(pa10_path());
   // Straight up: 0.5 + 0.317 + 0.45 + 0.48 + 0.2 m.
-  EXPECT_LT((chain.forward(Eigen::VectorXd::Zero(7)).translation() - Vector3d(0, 0, 1.947)).norm(), 1e-12);
+  EXPECT_LT((chain.forward(Eigen::VectorXd::Zero(7)).translation() - Vector3d(0, 0, 1.947)).norm(),
+            1e-12);
   for (int k = 0; k < 50; ++k) {
     Eigen::VectorXd q(7);
     for (int j = 0; j < 7; ++j) q[j] = std::sin(1.7 * k + 0.9 * j) * 1.5;
-    EXPECT_LT((chain.forward(q).translation() - pa10_by_composition(q)).norm(), 1e-12) << "sample " << k;
+    EXPECT_LT((chain.forward(q).translation() - pa10_by_composition(q)).norm(), 1e-12)
+        << "sample " << k;
   }
 }
 
@@ -93,7 +95,8 @@ TEST(ThrowPlan, HitsEachOfThePapersTargetsWithinTheJointLimits) {
     }
     const double e = 1e-6;
     const Vector3d p0 = pa10_by_composition(q);
-    const Vector3d v0 = (pa10_by_composition(q + e * qd) - pa10_by_composition(q - e * qd)) / (2 * e);
+    const Vector3d v0 =
+        (pa10_by_composition(q + e * qd) - pa10_by_composition(q - e * qd)) / (2 * e);
     const double g = standard_gravity;
     const double t = (v0.z() + std::sqrt(v0.z() * v0.z() + 2 * g * p0.z())) / g;
     const Eigen::Vector2d landing = (p0 + v0 * t).head<2>();
@@ -119,7 +122,8 @@ TEST(ThrowPlan, WithDragTheThrowIsHarderAndStillHits) {
   ThrowOptions air;
   air.flight.drag = true;
   const PlannedThrow with_drag = plan_throw(chain, air, {3.5, 0}, std::nullopt, ThrowPlanOptions{});
-  const PlannedThrow without = plan_throw(chain, ThrowOptions{}, {3.5, 0}, std::nullopt, ThrowPlanOptions{});
+  const PlannedThrow without =
+      plan_throw(chain, ThrowOptions{}, {3.5, 0}, std::nullopt, ThrowPlanOptions{});
   EXPECT_LT((with_drag.outcome.crossing.position.head<2>() - Eigen::Vector2d(3.5, 0)).norm(), 1e-6);
   EXPECT_GT(with_drag.omega, without.omega);
   // The drag throw without drag goes long.

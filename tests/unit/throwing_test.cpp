@@ -1,5 +1,5 @@
-#include "dmptk/core/error.hpp"
 #include "dmptk/world/throwing.hpp"
+#include "dmptk/core/error.hpp"
 #include "test_arm.hpp"
 
 #include <gtest/gtest.h>
@@ -44,7 +44,8 @@ TEST(Throwing, ReleaseStateIsTheHandsPositionAndVelocityAtTheReleaseTime) {
   EXPECT_LT((out.release_position - by_hand(0.3, b, c)).norm(), 1e-12);
   // Velocity: the hand-computed position differentiated along the motion (an independent route).
   const double e = 1e-6;
-  const Vector3d v = (by_hand(0.3, b + 1.5 * e, c + 1.2 * e) - by_hand(0.3, b - 1.5 * e, c - 1.2 * e)) / (2 * e);
+  const Vector3d v =
+      (by_hand(0.3, b + 1.5 * e, c + 1.2 * e) - by_hand(0.3, b - 1.5 * e, c - 1.2 * e)) / (2 * e);
   EXPECT_LT((out.release_velocity - v).norm(), 1e-8);
   // The landing point is the closed-form parabola from the reported release state.
   ASSERT_TRUE(out.landed);
@@ -88,7 +89,9 @@ TEST(Throwing, ErrorsSayWhatIsWrong) {
     simulate_throw(chain, tr, ThrowOptions{});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), "trajectory column 'wrist' is not a joint of the robot (joints: yaw, shoulder, elbow)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "trajectory column 'wrist' is not a joint of the robot (joints: yaw, shoulder, elbow)");
   }
   Trajectory no_release = swing(0.5);
   no_release.metadata.clear();

@@ -1,6 +1,6 @@
+#include "dmptk/world/tracking.hpp"
 #include "dmptk/core/error.hpp"
 #include "dmptk/core/rng.hpp"
-#include "dmptk/world/tracking.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,17 +22,19 @@ struct Seen {
 
 Seen observe(std::uint64_t seed, double outliers, double noise = 0.005) {
   Rng rng(seed);
-  const Vector3d p0(0.2 + 0.1 * rng.uniform(), 0.1 * (rng.uniform() - 0.5), 1.1 + 0.2 * rng.uniform());
+  const Vector3d p0(0.2 + 0.1 * rng.uniform(), 0.1 * (rng.uniform() - 0.5),
+                    1.1 + 0.2 * rng.uniform());
   const double angle = (30 + 20 * rng.uniform()) * M_PI / 180;
   // Speed for a landing about 3 m away (closed form of the parabola, solved for the speed).
   const double range = 3.0 - p0.x(), g = standard_gravity;
-  const double speed = range / std::cos(angle) *
-                       std::sqrt(g / (2 * (p0.z() + range * std::tan(angle))));
+  const double speed =
+      range / std::cos(angle) * std::sqrt(g / (2 * (p0.z() + range * std::tan(angle))));
   const Vector3d v0(speed * std::cos(angle), 0.05 * (rng.uniform() - 0.5), speed * std::sin(angle));
   const PlaneCrossing land = plane_crossing(p0, v0, FlightOptions{});
   Seen s;
   s.landing = land.position;
-  const int frames = static_cast<int>(std::floor(land.time * 120 * 0.9));  // the last 10 % are not seen
+  const int frames =
+      static_cast<int>(std::floor(land.time * 120 * 0.9));  // the last 10 % are not seen
   s.t.resize(frames);
   s.xyz.resize(frames, 3);
   for (int i = 0; i < frames; ++i) {
@@ -89,8 +91,9 @@ TEST(Tracking, RobustFitLandsWithinACentimetreWherePlainLeastSquaresDoesNot) {
   RecordProperty("median_landing_error_huber_m", std::to_string(m_huber));
   RecordProperty("median_landing_error_cauchy_m", std::to_string(m_cauchy));
   RecordProperty("median_landing_error_ls_m", std::to_string(m_plain));
-  std::printf("median landing error over 100 throws: huber %.4f m, cauchy %.4f m, plain LS %.4f m\n", m_huber,
-              m_cauchy, m_plain);
+  std::printf(
+      "median landing error over 100 throws: huber %.4f m, cauchy %.4f m, plain LS %.4f m\n",
+      m_huber, m_cauchy, m_plain);
   EXPECT_LT(m_huber, 0.01);
   EXPECT_LT(m_cauchy, 0.01);
   EXPECT_GT(m_plain, 3 * m_huber);

@@ -34,7 +34,8 @@ std::string& name_storage() {
 const std::string& tool_name() { return name_storage(); }
 
 std::string shown(std::string_view message) {
-  return render(message, [](std::string_view key, std::string_view) { return "--" + std::string(key); });
+  return render(message,
+                [](std::string_view key, std::string_view) { return "--" + std::string(key); });
 }
 
 int run(const char* name, const std::function<int()>& body) {
@@ -94,8 +95,10 @@ void bad_option(int code, char** argv, const option* longs) {
 
 bool same_file(const std::string& a, const std::string& b) {
   if (a.empty() || b.empty()) return false;
-  struct stat sa {}, sb {};
-  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  struct stat sa {
+  }, sb{};
+  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
   std::error_code ea, eb;
   const auto ca = std::filesystem::weakly_canonical(std::filesystem::absolute(a, ea), ea),
              cb = std::filesystem::weakly_canonical(std::filesystem::absolute(b, eb), eb);
@@ -125,21 +128,25 @@ double parse_positive(std::string_view option, std::string_view text) {
 int parse_int(std::string_view option, std::string_view text, int min, int max) {
   double v = parse_double(option, text);
   if (v != static_cast<double>(static_cast<long long>(v)) || v < min || v > max)
-    throw_usage(std::string(option) + " must be a whole number from " + std::to_string(min) + " to " +
-                std::to_string(max) + ", not " + std::string(text));
+    throw_usage(std::string(option) + " must be a whole number from " + std::to_string(min) +
+                " to " + std::to_string(max) + ", not " + std::string(text));
   return static_cast<int>(v);
 }
 
-std::vector<std::pair<std::string, double>> parse_assignments(std::string_view option, std::string_view text) {
+std::vector<std::pair<std::string, double>> parse_assignments(std::string_view option,
+                                                              std::string_view text) {
   std::vector<std::pair<std::string, double>> out;
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t comma = text.find(',', start);
-    std::string_view item = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    std::string_view item = text.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     std::size_t eq = item.find('=');
-    if (eq == std::string_view::npos) throw_usage(std::string(option) + " takes NAME=VALUE, not '" + std::string(item) + "'");
+    if (eq == std::string_view::npos)
+      throw_usage(std::string(option) + " takes NAME=VALUE, not '" + std::string(item) + "'");
     std::string name(item.substr(0, eq));
-    if (!valid_name(name)) throw_usage(std::string(option) + ": '" + name + "' is not a valid name");
+    if (!valid_name(name))
+      throw_usage(std::string(option) + ": '" + name + "' is not a valid name");
     out.emplace_back(name, parse_double(option, item.substr(eq + 1)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
@@ -147,21 +154,25 @@ std::vector<std::pair<std::string, double>> parse_assignments(std::string_view o
   return out;
 }
 
-std::vector<double> parse_numbers(std::string_view option, std::string_view text, std::size_t min_count,
-                                  std::size_t max_count) {
+std::vector<double> parse_numbers(std::string_view option, std::string_view text,
+                                  std::size_t min_count, std::size_t max_count) {
   std::vector<double> out;
   for (const std::string& item : split_commas(text)) out.push_back(parse_double(option, item));
   if (out.size() < min_count || out.size() > max_count) {
-    std::string counts = min_count == max_count ? std::to_string(min_count)
-                                                : std::to_string(min_count) + " to " + std::to_string(max_count);
-    throw_usage(std::string(option) + " takes " + counts + " comma-separated numbers, not '" + std::string(text) + "'");
+    std::string counts = min_count == max_count
+                             ? std::to_string(min_count)
+                             : std::to_string(min_count) + " to " + std::to_string(max_count);
+    throw_usage(std::string(option) + " takes " + counts + " comma-separated numbers, not '" +
+                std::string(text) + "'");
   }
   return out;
 }
 
 double parse_probability(std::string_view option, std::string_view text) {
   const double p = parse_double(option, text);
-  if (!(p >= 0 && p <= 1)) throw_usage(std::string(option) + " must be a probability from 0 to 1, not " + std::string(text));
+  if (!(p >= 0 && p <= 1))
+    throw_usage(std::string(option) + " must be a probability from 0 to 1, not " +
+                std::string(text));
   return p;
 }
 
@@ -169,7 +180,8 @@ std::uint64_t parse_seed(std::string_view option, std::string_view text) {
   std::uint64_t value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
-    throw_usage(std::string(option) + " must be a whole number from 0 to 18446744073709551615, not '" +
+    throw_usage(std::string(option) +
+                " must be a whole number from 0 to 18446744073709551615, not '" +
                 std::string(text) + "'");
   return value;
 }
@@ -177,13 +189,15 @@ std::uint64_t parse_seed(std::string_view option, std::string_view text) {
 std::vector<std::string> parse_names(std::string_view option, std::string_view text) {
   std::vector<std::string> out;
   for (const std::string& item : split_commas(text)) {
-    if (!valid_name(item)) throw_usage(std::string(option) + ": '" + std::string(item) + "' is not a valid name");
+    if (!valid_name(item))
+      throw_usage(std::string(option) + ": '" + std::string(item) + "' is not a valid name");
     out.emplace_back(item);
   }
   return out;
 }
 
-int parse_choice(std::string_view option, std::string_view text, const std::vector<std::string_view>& choices) {
+int parse_choice(std::string_view option, std::string_view text,
+                 const std::vector<std::string_view>& choices) {
   std::string list;
   for (std::size_t i = 0; i < choices.size(); ++i) {
     if (choices[i] == text) return static_cast<int>(i);
@@ -208,7 +222,16 @@ std::string single_input(int argc, char** argv, int optind) {
 }
 
 namespace {
-enum ModelCode { alpha_z = 1000, beta_z, alpha_x, width_scale, forcing_scale, ridge, window, rest_tail };
+enum ModelCode {
+  alpha_z = 1000,
+  beta_z,
+  alpha_x,
+  width_scale,
+  forcing_scale,
+  ridge,
+  window,
+  rest_tail
+};
 }  // namespace
 
 std::string model_options_help(ForcingScale default_scale) {
@@ -222,21 +245,26 @@ std::string model_options_help(ForcingScale default_scale) {
       --window K           differentiator half-window in samples (default 3)
       --rest-tail F        fit F*tau of rest at g after the demonstration (default 0.5)
 )";
-  const char* forcing = default_scale == ForcingScale::none
-                            ? "      --forcing-scale F    none (default, as in the paper) or amplitude: f times (g-y0)"
-                            : "      --forcing-scale F    amplitude (default): f times (g-y0), or none";
+  const char* forcing =
+      default_scale == ForcingScale::none
+          ? "      --forcing-scale F    none (default, as in the paper) or amplitude: f times "
+            "(g-y0)"
+          : "      --forcing-scale F    amplitude (default): f times (g-y0), or none";
   text.replace(text.find("%FORCING%"), 9, forcing);
   return text;
 }
 
 std::vector<option> with_model_options(std::vector<option> o) {
-  for (const option& m : std::initializer_list<option>{
-           {"basis", required_argument, nullptr, 'n'},          {"alpha-z", required_argument, nullptr, alpha_z},
-           {"beta-z", required_argument, nullptr, beta_z},      {"alpha-x", required_argument, nullptr, alpha_x},
-           {"width-scale", required_argument, nullptr, width_scale},
-           {"forcing-scale", required_argument, nullptr, forcing_scale},
-           {"ridge", required_argument, nullptr, ridge},        {"window", required_argument, nullptr, window},
-           {"rest-tail", required_argument, nullptr, rest_tail}})
+  for (const option& m :
+       std::initializer_list<option>{{"basis", required_argument, nullptr, 'n'},
+                                     {"alpha-z", required_argument, nullptr, alpha_z},
+                                     {"beta-z", required_argument, nullptr, beta_z},
+                                     {"alpha-x", required_argument, nullptr, alpha_x},
+                                     {"width-scale", required_argument, nullptr, width_scale},
+                                     {"forcing-scale", required_argument, nullptr, forcing_scale},
+                                     {"ridge", required_argument, nullptr, ridge},
+                                     {"window", required_argument, nullptr, window},
+                                     {"rest-tail", required_argument, nullptr, rest_tail}})
     o.push_back(m);
   o.push_back({nullptr, 0, nullptr, 0});
   return o;
@@ -251,15 +279,20 @@ bool ModelOptions::handle(int code, const char* value) {
       beta_given = true;
       return true;
     case alpha_x: fit.constants.alpha_x = parse_positive("--alpha-x", value); return true;
-    case width_scale: fit.constants.width_scale = parse_positive("--width-scale", value); return true;
+    case width_scale:
+      fit.constants.width_scale = parse_positive("--width-scale", value);
+      return true;
     case forcing_scale:
-      fit.constants.forcing_scale = static_cast<ForcingScale>(parse_choice("--forcing-scale", value, {"none", "amplitude"}));
+      fit.constants.forcing_scale =
+          static_cast<ForcingScale>(parse_choice("--forcing-scale", value, {"none", "amplitude"}));
       return true;
     case ridge:
       fit.ridge = parse_double("--ridge", value);
       if (fit.ridge < 0) throw_usage("--ridge must not be negative");
       return true;
-    case window: fit.differentiator.half_window = parse_int("--window", value, 1, 1000); return true;
+    case window:
+      fit.differentiator.half_window = parse_int("--window", value, 1, 1000);
+      return true;
     case rest_tail:
       fit.rest_tail = parse_double("--rest-tail", value);
       if (fit.rest_tail < 0 || fit.rest_tail > 10) throw_usage("--rest-tail must be from 0 to 10");
@@ -296,7 +329,8 @@ std::vector<option> with_generalization_options(std::vector<option> o) {
 bool GeneralizationOptions::handle(int code, const char* value) {
   switch (code) {
     case kernel_code:
-      generalize.kernel = static_cast<Kernel>(parse_choice("--kernel", value, {"gaussian", "tricube"}));
+      generalize.kernel =
+          static_cast<Kernel>(parse_choice("--kernel", value, {"gaussian", "tricube"}));
       return true;
     case bandwidth_code: generalize.bandwidth = parse_positive("--bandwidth", value); return true;
     case gp_prior_code: {
@@ -312,9 +346,12 @@ bool GeneralizationOptions::handle(int code, const char* value) {
 
 std::string expand_help(const char* text, ForcingScale default_scale) {
   std::string out = text;
-  if (auto at = out.find("%ROLLOUT%"); at != std::string::npos) out.replace(at, 9, rollout_options_help);
-  if (auto at = out.find("%GENERALIZATION%"); at != std::string::npos) out.replace(at, 16, generalization_options_help);
-  if (auto at = out.find("%MODEL%"); at != std::string::npos) out.replace(at, 7, model_options_help(default_scale));
+  if (auto at = out.find("%ROLLOUT%"); at != std::string::npos)
+    out.replace(at, 9, rollout_options_help);
+  if (auto at = out.find("%GENERALIZATION%"); at != std::string::npos)
+    out.replace(at, 16, generalization_options_help);
+  if (auto at = out.find("%MODEL%"); at != std::string::npos)
+    out.replace(at, 7, model_options_help(default_scale));
   return out;
 }
 
@@ -332,7 +369,8 @@ std::string data_file(std::string_view relative) {
     if (fs::is_regular_file(candidate, ec)) return candidate.string();
     tried += (tried.empty() ? "" : ", ") + root.string();
   }
-  throw_data("", "cannot find the data file " + std::string(relative) + " (looked in " + tried + "; set DMPTK_DATA_DIR)");
+  throw_data("", "cannot find the data file " + std::string(relative) + " (looked in " + tried +
+                     "; set DMPTK_DATA_DIR)");
 }
 
 }  // namespace dmptk::cli

@@ -45,10 +45,11 @@ double parse_double(std::string_view option, std::string_view text);
 double parse_positive(std::string_view option, std::string_view text);
 int parse_int(std::string_view option, std::string_view text, int min, int max);
 // "name=value[,name=value...]"; names must be valid column names.
-std::vector<std::pair<std::string, double>> parse_assignments(std::string_view option, std::string_view text);
+std::vector<std::pair<std::string, double>> parse_assignments(std::string_view option,
+                                                              std::string_view text);
 // "V[,V...]": between min_count and max_count numbers.
-std::vector<double> parse_numbers(std::string_view option, std::string_view text, std::size_t min_count,
-                                  std::size_t max_count);
+std::vector<double> parse_numbers(std::string_view option, std::string_view text,
+                                  std::size_t min_count, std::size_t max_count);
 // A probability, from 0 to 1.
 double parse_probability(std::string_view option, std::string_view text);
 // A --seed: a whole number from 0 to 2^64 - 1.
@@ -56,7 +57,8 @@ std::uint64_t parse_seed(std::string_view option, std::string_view text);
 // "A[,B...]": names, each valid.
 std::vector<std::string> parse_names(std::string_view option, std::string_view text);
 // One of `choices`; returns its index.
-int parse_choice(std::string_view option, std::string_view text, const std::vector<std::string_view>& choices);
+int parse_choice(std::string_view option, std::string_view text,
+                 const std::vector<std::string_view>& choices);
 
 // Re-throws an error raised without a location as one at `where`.
 void at(const std::string& where, const std::function<void()>& body);

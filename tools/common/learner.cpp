@@ -11,10 +11,18 @@
 namespace dmptk::cli {
 
 namespace {
-enum RolloutCode { weights_code = 1200, reward_code, env_timeout_code, env_restart_code, log_code, resume_code };
+enum RolloutCode {
+  weights_code = 1200,
+  reward_code,
+  env_timeout_code,
+  env_restart_code,
+  log_code,
+  resume_code
+};
 }  // namespace
 
-const char* const rollout_options_help = R"(  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25
+const char* const rollout_options_help =
+    R"(  -t, --target C=V[,...]   target values of outcome columns, e.g. x=2.5,y=0.25
       --weights C=W[,...]  weights of the target's columns in the error (default 1)
       --reward SHAPE       exp (default, r = exp(-error) as in the paper) or
                            inverse (r = 1/(1+error))
@@ -30,12 +38,15 @@ const char* const rollout_options_help = R"(  -t, --target C=V[,...]   target va
 )";
 
 std::vector<option> with_rollout_options(std::vector<option> o) {
-  for (const option& m : std::initializer_list<option>{
-           {"target", required_argument, nullptr, 't'},          {"weights", required_argument, nullptr, weights_code},
-           {"reward", required_argument, nullptr, reward_code},  {"env", required_argument, nullptr, 'e'},
-           {"env-timeout", required_argument, nullptr, env_timeout_code},
-           {"env-restart", required_argument, nullptr, env_restart_code},
-           {"log", required_argument, nullptr, log_code},        {"resume", required_argument, nullptr, resume_code}})
+  for (const option& m :
+       std::initializer_list<option>{{"target", required_argument, nullptr, 't'},
+                                     {"weights", required_argument, nullptr, weights_code},
+                                     {"reward", required_argument, nullptr, reward_code},
+                                     {"env", required_argument, nullptr, 'e'},
+                                     {"env-timeout", required_argument, nullptr, env_timeout_code},
+                                     {"env-restart", required_argument, nullptr, env_restart_code},
+                                     {"log", required_argument, nullptr, log_code},
+                                     {"resume", required_argument, nullptr, resume_code}})
     o.push_back(m);
   return o;
 }
@@ -47,10 +58,16 @@ bool RolloutOptions::handle(int code, const char* value) {
       weights_text = value;
       if (weights_text.empty()) throw_usage("--weights names no columns");
       return true;
-    case reward_code: reward = static_cast<Target::Reward>(parse_choice("--reward", value, {"exp", "inverse"})); return true;
+    case reward_code:
+      reward = static_cast<Target::Reward>(parse_choice("--reward", value, {"exp", "inverse"}));
+      return true;
     case 'e': environment.command = value; return true;
-    case env_timeout_code: environment.timeout = parse_positive("--env-timeout", value); return true;
-    case env_restart_code: environment.restarts = parse_int("--env-restart", value, 0, 1000000); return true;
+    case env_timeout_code:
+      environment.timeout = parse_positive("--env-timeout", value);
+      return true;
+    case env_restart_code:
+      environment.restarts = parse_int("--env-restart", value, 0, 1000000);
+      return true;
     case log_code: log = output_path(value, "--log"); return true;
     case resume_code: resume = output_path(value, "--resume"); return true;
     default: return false;
@@ -75,7 +92,8 @@ std::vector<Goal::Tolerance> parse_tolerances(std::string_view text, const Targe
     const std::string_view joined = std::string_view(item).substr(0, eq);
     for (std::size_t from = 0;;) {
       const std::size_t plus = joined.find('+', from);
-      names.emplace_back(joined.substr(from, plus == std::string_view::npos ? std::string_view::npos : plus - from));
+      names.emplace_back(joined.substr(
+          from, plus == std::string_view::npos ? std::string_view::npos : plus - from));
       if (plus == std::string_view::npos) break;
       from = plus + 1;
     }
@@ -91,10 +109,13 @@ bool LearnerOptions::handle(int code, const char* value) {
   switch (code) {
     case precision_code: precision = parse_positive("--precision", value); return true;
     case success_code:
-      if (!valid_name(value)) throw_usage("--success: '" + std::string(value) + "' is not a column name");
+      if (!valid_name(value))
+        throw_usage("--success: '" + std::string(value) + "' is not a column name");
       success = value;
       return true;
-    case max_rollouts_code: max_rollouts = parse_int("--max-rollouts", value, 1, 1000000000); return true;
+    case max_rollouts_code:
+      max_rollouts = parse_int("--max-rollouts", value, 1, 1000000000);
+      return true;
     case dt_code: dt = parse_positive("--dt", value); return true;
     case 'o': output = output_path(value); return true;
     case binary_code: format = TableFormat::binary; return true;
@@ -108,8 +129,8 @@ void LearnerOptions::check_output() const {
     throw_usage("-o and the log name the same file");
 }
 
-Run::Run(const LearnerOptions& o, Target target, Goal goal, std::vector<std::string> parameter_names,
-         RolloutLog::Metadata metadata) {
+Run::Run(const LearnerOptions& o, Target target, Goal goal,
+         std::vector<std::string> parameter_names, RolloutLog::Metadata metadata) {
   const RolloutOptions& r = o.rollout;
   RolloutLog log;
   if (!r.resume.empty()) {
@@ -130,9 +151,11 @@ Run::Run(const LearnerOptions& o, Target target, Goal goal, std::vector<std::str
   search.dt = o.dt;
   if (!o.success.empty()) search.required.push_back(o.success);
   if (!o.quiet && ::isatty(STDERR_FILENO))
-    search.progress = [](const std::string& line) { std::fprintf(stderr, "%s: %s\n", tool_name().c_str(), line.c_str()); };
-  search_ = std::make_unique<Search>(*environment_, std::move(target), std::move(goal), std::move(parameter_names),
-                                     std::move(log), std::move(search));
+    search.progress = [](const std::string& line) {
+      std::fprintf(stderr, "%s: %s\n", tool_name().c_str(), line.c_str());
+    };
+  search_ = std::make_unique<Search>(*environment_, std::move(target), std::move(goal),
+                                     std::move(parameter_names), std::move(log), std::move(search));
 }
 
 void add_learned_metadata(Dmp& learned, double error, bool reached, long rollouts, long updates) {

@@ -58,8 +58,8 @@ std::vector<Goal::Tolerance> parse_tolerances(std::string_view text, const Targe
 // over them, with warnings and progress on stderr (progress when it is a terminal).
 class Run {
  public:
-  Run(const LearnerOptions& options, Target target, Goal goal, std::vector<std::string> parameter_names,
-      RolloutLog::Metadata metadata);
+  Run(const LearnerOptions& options, Target target, Goal goal,
+      std::vector<std::string> parameter_names, RolloutLog::Metadata metadata);
   Search& search() { return *search_; }
 
  private:

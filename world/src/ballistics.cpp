@@ -54,8 +54,10 @@ void flight_state(const Vec& p0, const Vec& v0, double t, const FlightOptions& o
   const auto steps = static_cast<long>(std::floor(t / o.step));
   for (long i = 0; i < steps; ++i) s = rk4(s, o.step, g, k);
   if (!s.p.allFinite() || !s.v.allFinite())
-    throw_data("", "the flight with drag is not finite (the drag is too strong for the integration step; see " +
-                     parameter("ball", "the ball") + ")");
+    throw_data("",
+               "the flight with drag is not finite (the drag is too strong for the integration "
+               "step; see " +
+                   parameter("ball", "the ball") + ")");
   s = rk4(s, t - static_cast<double>(steps) * o.step, g, k);
   p = s.p;
   v = s.v;
@@ -82,7 +84,9 @@ PlaneCrossing plane_crossing(const Vec& p0, const Vec& v0, const FlightOptions& 
   while (t < o.max_time) {
     const State next = rk4(s, o.step, g, k);
     if (!next.p.allFinite() || !next.v.allFinite())
-      throw_data("", "the flight with drag is not finite (the drag is too strong for the integration step; see " +
+      throw_data("",
+                 "the flight with drag is not finite (the drag is too strong for the integration "
+                 "step; see " +
                      parameter("ball", "the ball") + ")");
     if (s.p.z() >= h && next.p.z() < h && next.v.z() < 0) {
       // Newton on the step: dz/dt = v_z, each trial state from an RK4 step of its own length.

@@ -5,8 +5,9 @@
 
 namespace dmptk {
 
-Observations observe_flight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, double release_time,
-                            double flight_time, const FlightOptions& flight, const CameraOptions& camera, Rng& rng) {
+Observations observe_flight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                            double release_time, double flight_time, const FlightOptions& flight,
+                            const CameraOptions& camera, Rng& rng) {
   std::vector<double> times;
   std::vector<Eigen::Vector3d> points;
   const double end = release_time + flight_time;
@@ -32,7 +33,8 @@ Observations observe_flight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0
   Observations out;
   out.t = Eigen::Map<Eigen::VectorXd>(times.data(), static_cast<Eigen::Index>(times.size()));
   out.xyz.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) out.xyz.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out.xyz.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
   return out;
 }
 

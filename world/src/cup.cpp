@@ -38,7 +38,8 @@ std::array<std::pair<Vec, Vec>, 5> segments(const CupWorld& w) {
 // the exact parabola. The string goes taut when the free flight would stretch
 // it: the ball is put on the circle and its outward relative velocity removed
 // (an inelastic jerk of the string, the energy it takes is lost).
-BallState cup_step(const BallState& ball, const Vec& cup, const Vec& cup_velocity, const CupWorld& w) {
+BallState cup_step(const BallState& ball, const Vec& cup, const Vec& cup_velocity,
+                   const CupWorld& w) {
   const double h = w.step, g = w.gravity, L = w.rope;
   const Vec anchor_end = cup + Vec(0, -w.anchor_depth);
   const Vec anchor_start = anchor_end - h * cup_velocity;
@@ -99,11 +100,13 @@ BallState cup_step(const BallState& ball, const Vec& cup, const Vec& cup_velocit
   return next;
 }
 
-CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, const Eigen::VectorXd& z,
-                        const CupWorld& w, std::vector<CupSample>* trace) {
+CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x,
+                        const Eigen::VectorXd& z, const CupWorld& w,
+                        std::vector<CupSample>* trace) {
   const Eigen::Index n = t.size();
   if (n < 2) throw_data("", "a cup trajectory needs at least 2 samples");
-  if (!(w.rope > 0 && w.step > 0 && w.ball_radius > 0)) throw_usage("rope, step and ball radius must be positive");
+  if (!(w.rope > 0 && w.step > 0 && w.ball_radius > 0))
+    throw_usage("rope, step and ball radius must be positive");
   CupOutcome out;
   out.miss = std::numeric_limits<double>::quiet_NaN();
   out.closest = std::numeric_limits<double>::infinity();
@@ -111,10 +114,14 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
   BallState ball{start + Vec(0, -w.anchor_depth - w.rope), Vec::Zero()};
   bool crossed = false;
   double highest = -std::numeric_limits<double>::infinity();  // of the ball's centre above the rim
-  double approach = 1;  // sign of the ball's horizontal velocity (relative to the cup) at its highest
+  double approach =
+      1;  // sign of the ball's horizontal velocity (relative to the cup) at its highest
   const double steps_real = std::floor((t[n - 1] - t[0]) / w.step);
-  if (!(steps_real >= 1)) throw_data("", "the cup trajectory is shorter than one integration step (" + format_number(w.step) + " s)");
-  if (!(steps_real <= 1e9)) throw_data("", "the cup trajectory would take more than 10^9 integration steps");
+  if (!(steps_real >= 1))
+    throw_data("", "the cup trajectory is shorter than one integration step (" +
+                       format_number(w.step) + " s)");
+  if (!(steps_real <= 1e9))
+    throw_data("", "the cup trajectory would take more than 10^9 integration steps");
   const auto steps = static_cast<long>(steps_real);
   Eigen::Index k = 0;
   Vec cup = start;
@@ -147,7 +154,8 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
     if (trace && i % 10 == 0) trace->push_back({now, cup, ball.p});
   }
   const Vec rel = ball.p - cup;
-  out.caught = rel.y() < 0 && rel.y() > -w.bottom_depth && std::abs(rel.x()) < w.rim_half_width - w.wall_radius;
+  out.caught = rel.y() < 0 && rel.y() > -w.bottom_depth &&
+               std::abs(rel.x()) < w.rim_half_width - w.wall_radius;
   if (!crossed) {
     // Never came down through the rim: too short by the height it lacked.
     out.miss = std::min(highest, 0.0) - w.ball_radius;
@@ -170,7 +178,8 @@ Trajectory cup_swing(const CupSwing& swing) {
     const double t = static_cast<double>(i) * swing.sample_dt;
     const double forward = min_jerk((t - swing.back_time) / swing.forward_time);
     tr.t[i] = t;
-    tr.y(i, 0) = -swing.back * min_jerk(t / swing.back_time) + (swing.back + swing.forward) * forward;
+    tr.y(i, 0) =
+        -swing.back * min_jerk(t / swing.back_time) + (swing.back + swing.forward) * forward;
     tr.y(i, 1) = swing.lift * forward;
   }
   return tr;

@@ -20,7 +20,8 @@ namespace {
 class Collector final : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty())
+      first_error = text;
   }
   std::string first_error;
 };
@@ -36,7 +37,10 @@ class CollectGuard {
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return t;
 }
 
@@ -59,7 +63,12 @@ Eigen::Isometry3d motion(const ChainJoint& j, double q) {
 std::size_t invalid_utf8(const std::string& text) {
   for (std::size_t i = 0; i < text.size();) {
     const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t n = c == 0 ? 0 : c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    const std::size_t n = c == 0                   ? 0
+                          : c < 0x80               ? 1
+                          : c >= 0xC2 && c <= 0xDF ? 2
+                          : c >= 0xE0 && c <= 0xEF ? 3
+                          : c >= 0xF0 && c <= 0xF4 ? 4
+                                                   : 0;
     if (n == 0 || i + n > text.size()) return i;
     for (std::size_t k = 1; k < n; ++k)
       if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
@@ -82,7 +91,8 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
   auto invalid = [&](const std::string& why) { throw_data(source, "invalid URDF: " + why); };
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) invalid("the file is empty");
   if (xml.find('<') == std::string::npos) invalid("not XML");
-  if (!model) invalid(collector.first_error.empty() ? "urdfdom could not parse it" : collector.first_error);
+  if (!model)
+    invalid(collector.first_error.empty() ? "urdfdom could not parse it" : collector.first_error);
   // urdfdom's links hold their children by shared_ptr: links in a loop would
   // never be freed. Break every link's references when we are done.
   struct Unlink {
@@ -107,7 +117,8 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
       for (const auto& child : link->child_links) stack.push_back(child);
     }
     if (reached != model->links_.size())
-      invalid("the links do not form one tree from the root link '" + root->name + "' (a loop, or links not connected)");
+      invalid("the links do not form one tree from the root link '" + root->name +
+              "' (a loop, or links not connected)");
   }
 
   // The links from the tip up to the root, then reversed.
@@ -122,8 +133,8 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
       links.push_back(link);
       if (link->child_joints.empty()) break;
       if (link->child_joints.size() > 1)
-        invalid("not a serial chain: link '" + link->name + "' has " + std::to_string(link->child_joints.size()) +
-                " child joints (name the tip link)");
+        invalid("not a serial chain: link '" + link->name + "' has " +
+                std::to_string(link->child_joints.size()) + " child joints (name the tip link)");
       link = model->getLink(link->child_joints.front()->child_link_name);
       if (!link) invalid("a joint names a child link that does not exist");
     }
@@ -142,7 +153,8 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
       case urdf::Joint::CONTINUOUS: j.type = ChainJoint::Type::continuous; break;
       case urdf::Joint::PRISMATIC: j.type = ChainJoint::Type::prismatic; break;
       case urdf::Joint::FIXED: j.type = ChainJoint::Type::fixed; break;
-      default: invalid("joint '" + j.name + "' is neither revolute, continuous, prismatic nor fixed");
+      default:
+        invalid("joint '" + j.name + "' is neither revolute, continuous, prismatic nor fixed");
     }
     if (j.type != ChainJoint::Type::fixed) {
       if (!(axis.norm() > 1e-12)) invalid("joint '" + j.name + "' has a zero axis");
@@ -153,7 +165,8 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
           j.lower = uj->limits->lower;
           j.upper = uj->limits->upper;
           j.position_limited = true;
-          if (!(j.lower <= j.upper)) invalid("joint '" + j.name + "' has lower limit above upper limit");
+          if (!(j.lower <= j.upper))
+            invalid("joint '" + j.name + "' has lower limit above upper limit");
         }
       }
       chain.movable_.push_back(static_cast<int>(chain.joints_.size()));
@@ -162,7 +175,8 @@ Chain Chain::from_urdf(const std::string& xml, const std::string& source, const 
     chain.joints_.push_back(std::move(j));
   }
   if (chain.movable_.empty())
-    invalid("no movable joints (revolute, continuous or prismatic) from '" + chain.base_ + "' to '" + chain.tip_ + "'");
+    invalid("no movable joints (revolute, continuous or prismatic) from '" + chain.base_ +
+            "' to '" + chain.tip_ + "'");
   return chain;
 }
 
@@ -183,10 +197,13 @@ int Chain::index(std::string_view joint_name) const {
 }
 
 Eigen::Isometry3d Chain::forward(const Eigen::VectorXd& q) const {
-  if (q.size() != dof()) throw_data("", "internal: " + std::to_string(q.size()) + " joint values for a " + std::to_string(dof()) + "-DOF chain");
+  if (q.size() != dof())
+    throw_data("", "internal: " + std::to_string(q.size()) + " joint values for a " +
+                       std::to_string(dof()) + "-DOF chain");
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   int k = 0;
-  for (const ChainJoint& j : joints_) t = t * j.origin * motion(j, j.type == ChainJoint::Type::fixed ? 0.0 : q[k++]);
+  for (const ChainJoint& j : joints_)
+    t = t * j.origin * motion(j, j.type == ChainJoint::Type::fixed ? 0.0 : q[k++]);
   return t;
 }
 

@@ -22,9 +22,9 @@ Landing landing(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Plan
 
 const std::vector<std::string>& throw_outcome_columns() {
   static const std::vector<std::string> columns = {
-      "landed",    "x",         "y",          "angle",      "t_flight",   "t_land",         "t_release",
-      "release.x", "release.y", "release.z",  "release.vx", "release.vy", "release.vz",     "limit_position",
-      "limit_velocity"};
+      "landed",     "x",          "y",          "angle",          "t_flight",
+      "t_land",     "t_release",  "release.x",  "release.y",      "release.z",
+      "release.vx", "release.vy", "release.vz", "limit_position", "limit_velocity"};
   return columns;
 }
 
@@ -32,21 +32,41 @@ std::vector<double> throw_outcome_row(const ThrowOutcome& o, const FlightOptions
   const Landing l = landing(o.release_position, o.release_velocity, o.crossing, flight);
   const Eigen::Vector3d& p = o.release_position;
   const Eigen::Vector3d& v = o.release_velocity;
-  return {l.landed ? 1.0 : 0.0, l.at.x(), l.at.y(), l.angle, l.flight_time, o.release_time + l.flight_time,
-          o.release_time,       p.x(),    p.y(),    p.z(),   v.x(),         v.y(),
-          v.z(),                o.limit_position,   o.limit_velocity};
+  return {l.landed ? 1.0 : 0.0,
+          l.at.x(),
+          l.at.y(),
+          l.angle,
+          l.flight_time,
+          o.release_time + l.flight_time,
+          o.release_time,
+          p.x(),
+          p.y(),
+          p.z(),
+          v.x(),
+          v.y(),
+          v.z(),
+          o.limit_position,
+          o.limit_velocity};
 }
 
 const std::vector<std::string>& tracked_outcome_columns() {
-  static const std::vector<std::string> columns = {"landed", "x",        "y",       "angle",       "t_flight",
-                                                   "t_land", "residual", "inliers", "observations"};
+  static const std::vector<std::string> columns = {
+      "landed", "x", "y", "angle", "t_flight", "t_land", "residual", "inliers", "observations"};
   return columns;
 }
 
-std::vector<double> tracked_outcome_row(const BallisticFit& fit, long observations, const FlightOptions& flight) {
+std::vector<double> tracked_outcome_row(const BallisticFit& fit, long observations,
+                                        const FlightOptions& flight) {
   const Landing l = landing(fit.p0, fit.v0, plane_crossing(fit.p0, fit.v0, flight), flight);
-  return {l.landed ? 1.0 : 0.0, l.at.x(), l.at.y(), l.angle, l.flight_time, fit.t0 + l.flight_time, fit.rms,
-          static_cast<double>(fit.inliers), static_cast<double>(observations)};
+  return {l.landed ? 1.0 : 0.0,
+          l.at.x(),
+          l.at.y(),
+          l.angle,
+          l.flight_time,
+          fit.t0 + l.flight_time,
+          fit.rms,
+          static_cast<double>(fit.inliers),
+          static_cast<double>(observations)};
 }
 
 const std::vector<std::string>& cup_outcome_columns() {

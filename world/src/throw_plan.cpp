@@ -67,11 +67,13 @@ struct Family {
     tr.yd.resize(steps + 1, 3);
     tr.ydd.resize(steps + 1, 3);
     const double a = amplitude(omega);
-    const std::array<double, 3> centre{yaw, phi, phi}, amp{options->yaw_swing, a, options->elbow_ratio * a};
+    const std::array<double, 3> centre{yaw, phi, phi},
+        amp{options->yaw_swing, a, options->elbow_ratio * a};
     for (Eigen::Index i = 0; i <= steps; ++i) {
       const double t = i == steps ? t_end : static_cast<double>(i) * options->sample_dt;
       const double u = t / t_end, u2 = u * u, u3 = u2 * u;
-      const double s = u3 * (10 - 15 * u + 6 * u2), sd = 30 * u2 * (1 - 2 * u + u2), sdd = 60 * u * (1 - 3 * u + 2 * u2);
+      const double s = u3 * (10 - 15 * u + 6 * u2), sd = 30 * u2 * (1 - 2 * u + u2),
+                   sdd = 60 * u * (1 - 3 * u + 2 * u2);
       tr.t[i] = t;
       for (int d = 0; d < 3; ++d) {
         const auto k = static_cast<std::size_t>(d);
@@ -85,7 +87,8 @@ struct Family {
   }
 };
 
-// Residuals: landing minus target (m), [angle minus target angle (rad)], 100 x position-limit excess.
+// Residuals: landing minus target (m), [angle minus target angle (rad)], 100 x position-limit
+// excess.
 struct PlanResidual {
   const Family* family;
   Eigen::Vector2d target;
@@ -117,24 +120,29 @@ struct PlanResidual {
 }  // namespace
 
 void check(const ThrowPlanOptions& options) {
-  if (!(options.swing_time > 0) || !(options.sample_dt > 0) || options.sample_dt > options.swing_time / 4)
+  if (!(options.swing_time > 0) || !(options.sample_dt > 0) ||
+      options.sample_dt > options.swing_time / 4)
     throw_usage("the swing time must be positive and at least 4 samples long");
   const double half_steps = options.swing_time / options.sample_dt / 2;
-  if (!(half_steps <= 5e6)) throw_usage("the swing time would give more than 10^7 samples at this " +
-                                           parameter("dt", "sample interval"));
+  if (!(half_steps <= 5e6))
+    throw_usage("the swing time would give more than 10^7 samples at this " +
+                parameter("dt", "sample interval"));
   if (std::abs(half_steps - std::round(half_steps)) > 1e-9)
-    throw_usage("the swing time must be an even number of sample steps, so that the release is a sample");
+    throw_usage(
+        "the swing time must be an even number of sample steps, so that the release is a sample");
 }
 
-PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world, const Eigen::Vector2d& target,
-                        std::optional<double> angle, const ThrowPlanOptions& options) {
+PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world,
+                        const Eigen::Vector2d& target, std::optional<double> angle,
+                        const ThrowPlanOptions& options) {
   check(options);
   Family family{&chain, &world, &options, {}, {}};
   for (int k = 0; k < 3; ++k) {
     const auto ku = static_cast<std::size_t>(k);
     family.joint[ku] = chain.index(options.joints[ku]);
     if (family.joint[ku] < 0)
-      throw_usage("the robot has no joint '" + options.joints[ku] + "' to throw with (see " + parameter("joints", "the joints") + ")");
+      throw_usage("the robot has no joint '" + options.joints[ku] + "' to throw with (see " +
+                  parameter("joints", "the joints") + ")");
   }
   family.posture = world.posture.size() ? world.posture : Eigen::VectorXd::Zero(chain.dof());
   if (family.posture.size() != chain.dof())
@@ -142,11 +150,12 @@ PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world, const Eig
                 std::to_string(chain.dof()) + " joints");
 
   // Bounds: yaw and phi within the joints' position limits, omega within both velocity limits.
-  const ChainJoint &yaw_joint = chain.joint(family.joint[0]), &shoulder = chain.joint(family.joint[1]),
-                   &elbow = chain.joint(family.joint[2]);
+  const ChainJoint &yaw_joint = chain.joint(family.joint[0]),
+                   &shoulder = chain.joint(family.joint[1]), &elbow = chain.joint(family.joint[2]);
   double omega_max = 20;
   if (shoulder.velocity > 0) omega_max = std::min(omega_max, shoulder.velocity);
-  if (elbow.velocity > 0) omega_max = std::min(omega_max, elbow.velocity / std::abs(options.elbow_ratio));
+  if (elbow.velocity > 0)
+    omega_max = std::min(omega_max, elbow.velocity / std::abs(options.elbow_ratio));
 
   detail::quiet_ceres();
   PlanResidual residual{&family, target, angle, options.release_pitch};
@@ -154,7 +163,8 @@ PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world, const Eig
   double best_cost = INFINITY;
   std::array<double, 3> best{};
   for (double start_fraction : {0.6, 0.3, 0.9}) {
-    std::array<double, 3> x{std::atan2(target.y(), target.x()), start_fraction * omega_max, options.release_pitch};
+    std::array<double, 3> x{std::atan2(target.y(), target.x()), start_fraction * omega_max,
+                            options.release_pitch};
     ceres::Problem problem;
     auto* cost = new ceres::DynamicNumericDiffCostFunction<PlanResidual, ceres::CENTRAL>(
         new PlanResidual(residual), ceres::TAKE_OWNERSHIP);
@@ -198,14 +208,19 @@ PlannedThrow plan_throw(const Chain& chain, const ThrowOptions& world, const Eig
   const PlaneCrossing& c = plan.outcome.crossing;
   const double miss = c.found ? (c.position.head<2>() - target).norm() : INFINITY;
   const bool angle_ok = !angle || std::abs(c.angle - *angle) <= options.tolerance;
-  if (!(miss <= options.tolerance) || !angle_ok || plan.outcome.limit_position > 0 || plan.outcome.limit_velocity > 0) {
+  if (!(miss <= options.tolerance) || !angle_ok || plan.outcome.limit_position > 0 ||
+      plan.outcome.limit_velocity > 0) {
     std::string message = "no throw of the family hits (";
     message.append(format_number(target.x())).append(", ").append(format_number(target.y()));
     if (angle) message.append(", angle ").append(format_number(*angle));
     message.append(") within the joint limits; best landing ");
     if (c.found)
-      message.append("(").append(format_number(c.position.x())).append(", ").append(format_number(c.position.y()))
-          .append("), angle ").append(format_number(c.angle));
+      message.append("(")
+          .append(format_number(c.position.x()))
+          .append(", ")
+          .append(format_number(c.position.y()))
+          .append("), angle ")
+          .append(format_number(c.angle));
     else
       message.append("none (the ball does not come down through the plane)");
     throw_data("", message);

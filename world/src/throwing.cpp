@@ -17,13 +17,14 @@ ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& tr, const Thro
     if (j < 0) {
       std::string names;
       for (const auto& n : chain.joint_names()) names += (names.empty() ? "" : ", ") + n;
-      throw_data("", "trajectory column '" + tr.dofs[static_cast<std::size_t>(d)] + "' is not a joint of the robot (joints: " +
-                         names + ")");
+      throw_data("", "trajectory column '" + tr.dofs[static_cast<std::size_t>(d)] +
+                         "' is not a joint of the robot (joints: " + names + ")");
     }
     column_of[static_cast<std::size_t>(j)] = d;
   }
   if (o.posture.size() != 0 && o.posture.size() != dof)
-    throw_usage("the posture has " + std::to_string(o.posture.size()) + " values for " + std::to_string(dof) + " joints");
+    throw_usage("the posture has " + std::to_string(o.posture.size()) + " values for " +
+                std::to_string(dof) + " joints");
   double release = o.release;
   if (release < 0) {
     bool found = false;
@@ -35,16 +36,20 @@ ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& tr, const Thro
         release = *value;
         found = true;
       }
-    if (!found) throw_data("", "the trajectory has no release metadata (fraction of its duration); give " +
-                                     parameter("release", "the release"));
+    if (!found)
+      throw_data("", "the trajectory has no release metadata (fraction of its duration); give " +
+                         parameter("release", "the release"));
     if (!(release >= 0 && release <= 1))
-      throw_data("", "metadata release=" + format_number(release) + " is not a fraction of the duration, from 0 to 1");
+      throw_data("", "metadata release=" + format_number(release) +
+                         " is not a fraction of the duration, from 0 to 1");
   }
-  if (!(release >= 0 && release <= 1)) throw_data("", "the release must be a fraction of the duration, from 0 to 1");
+  if (!(release >= 0 && release <= 1))
+    throw_data("", "the release must be a fraction of the duration, from 0 to 1");
 
   const Eigen::Index n = tr.samples();
   Eigen::MatrixXd velocity = tr.yd, acceleration;
-  if (velocity.size() == 0) differentiate(tr.t, tr.y, DifferentiatorOptions{}, velocity, acceleration);
+  if (velocity.size() == 0)
+    differentiate(tr.t, tr.y, DifferentiatorOptions{}, velocity, acceleration);
 
   ThrowOutcome out;
   // Limit excess over every sample.
@@ -54,8 +59,11 @@ ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& tr, const Thro
     const ChainJoint& joint = chain.joint(j);
     for (Eigen::Index i = 0; i < n; ++i) {
       if (joint.position_limited)
-        out.limit_position = std::max({out.limit_position, tr.y(i, c) - joint.upper, joint.lower - tr.y(i, c)});
-      if (joint.velocity > 0) out.limit_velocity = std::max(out.limit_velocity, std::abs(velocity(i, c)) - joint.velocity);
+        out.limit_position =
+            std::max({out.limit_position, tr.y(i, c) - joint.upper, joint.lower - tr.y(i, c)});
+      if (joint.velocity > 0)
+        out.limit_velocity =
+            std::max(out.limit_velocity, std::abs(velocity(i, c)) - joint.velocity);
     }
   }
   // Release state from the Hermite interpolant of the bracketing interval.
@@ -69,23 +77,28 @@ ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& tr, const Thro
   for (int j = 0; j < dof; ++j) {
     const int c = column_of[static_cast<std::size_t>(j)];
     if (c < 0) continue;
-    const double y0 = tr.y(k, c), y1 = tr.y(k + 1, c), v0 = velocity(k, c) * h, v1 = velocity(k + 1, c) * h;
-    q[j] = (2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * v0 + (3 * u2 - 2 * u3) * y1 + (u3 - u2) * v1;
+    const double y0 = tr.y(k, c), y1 = tr.y(k + 1, c), v0 = velocity(k, c) * h,
+                 v1 = velocity(k + 1, c) * h;
+    q[j] = (2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * v0 + (3 * u2 - 2 * u3) * y1 +
+           (u3 - u2) * v1;
     qd[j] = ((6 * u2 - 6 * u) * (y0 - y1) + (3 * u2 - 4 * u + 1) * v0 + (3 * u2 - 2 * u) * v1) / h;
   }
   if (o.joint_offset.size() == dof)
     q += o.joint_offset;
   else if (o.joint_offset.size() != 0)
-    throw_usage("the joint offset has " + std::to_string(o.joint_offset.size()) + " values for " + std::to_string(dof) + " joints");
+    throw_usage("the joint offset has " + std::to_string(o.joint_offset.size()) + " values for " +
+                std::to_string(dof) + " joints");
   out.release_time = t_release - tr.t[0];
   out.release_position = chain.forward(q).translation();
   out.release_velocity = chain.jacobian(q).topRows<3>() * qd;
   if (!out.release_position.allFinite() || !out.release_velocity.allFinite())
     throw_data("", "the release state is not finite");
   out.crossing = plane_crossing(out.release_position, out.release_velocity, o.flight);
-  if (out.crossing.found && !(out.crossing.position.allFinite() && out.crossing.velocity.allFinite() &&
-                              std::isfinite(out.crossing.time)))
-    throw_data("", "the flight is not finite (is the drag too strong? see " + parameter("ball", "the ball") + ")");
+  if (out.crossing.found &&
+      !(out.crossing.position.allFinite() && out.crossing.velocity.allFinite() &&
+        std::isfinite(out.crossing.time)))
+    throw_data("", "the flight is not finite (is the drag too strong? see " +
+                       parameter("ball", "the ball") + ")");
   out.landed = out.crossing.found;
   return out;
 }

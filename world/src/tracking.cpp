@@ -44,7 +44,8 @@ struct DragObservationResidual {
   FlightOptions flight;
   bool operator()(const double* p, double* r) const {
     Eigen::Vector3d at, v;
-    flight_state(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(p[3], p[4], p[5]), s, flight, at, v);
+    flight_state(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(p[3], p[4], p[5]), s, flight,
+                 at, v);
     for (int i = 0; i < 3; ++i) r[i] = at[i] - observed[i];
     return true;
   }
@@ -61,9 +62,11 @@ FlightOptions TrackOptions::flight() const {
   return f;
 }
 
-BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz, const TrackOptions& o) {
+BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
+                           const TrackOptions& o) {
   const Eigen::Index n = t.size();
-  if (n < 3) throw_data("", "a ballistic fit needs at least 3 observations, got " + std::to_string(n));
+  if (n < 3)
+    throw_data("", "a ballistic fit needs at least 3 observations, got " + std::to_string(n));
   if (xyz.rows() != n || xyz.cols() != 3) throw_data("", "internal: observations must be n x 3");
   if (!(t.maxCoeff() > t.minCoeff())) throw_data("", "the observations do not span any time");
   BallisticFit fit;
@@ -122,7 +125,8 @@ BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
       add_observations(second, &cauchy);
       ceres::Solve(solver, &second, &summary);
     }
-    if (!summary.IsSolutionUsable()) throw_data("", "the robust ballistic fit failed: " + summary.message);
+    if (!summary.IsSolutionUsable())
+      throw_data("", "the robust ballistic fit failed: " + summary.message);
   }
   fit.p0 = Eigen::Vector3d(p[0], p[1], p[2]);
   fit.v0 = Eigen::Vector3d(p[3], p[4], p[5]);
@@ -143,7 +147,7 @@ BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
   if (fit.inliers < 3)
     throw_data("", "the ballistic fit explains only " + std::to_string(fit.inliers) +
                        " observations within 3 loss scales; no flight to report (see " +
-                           parameter("loss-scale", "the loss scale") + ")");
+                       parameter("loss-scale", "the loss scale") + ")");
   return fit;
 }
 

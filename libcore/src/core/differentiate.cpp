@@ -13,8 +13,8 @@ namespace {
 
 // Rows 1 and 2 of the least-squares inverse of the window's Vandermonde matrix,
 // scaled to first and second derivative filters at offset position `at`.
-void window_filters(const Eigen::VectorXd& t, Eigen::Index start, Eigen::Index size, Eigen::Index at, int degree,
-                    Eigen::RowVectorXd& d1, Eigen::RowVectorXd& d2) {
+void window_filters(const Eigen::VectorXd& t, Eigen::Index start, Eigen::Index size,
+                    Eigen::Index at, int degree, Eigen::RowVectorXd& d1, Eigen::RowVectorXd& d2) {
   const double scale = (t[start + size - 1] - t[start]) / static_cast<double>(size - 1);
   Eigen::MatrixXd v(size, degree + 1);
   for (Eigen::Index i = 0; i < size; ++i) {
@@ -27,7 +27,8 @@ void window_filters(const Eigen::VectorXd& t, Eigen::Index start, Eigen::Index s
   }
   const Eigen::MatrixXd pinv = v.colPivHouseholderQr().solve(Eigen::MatrixXd::Identity(size, size));
   d1 = degree >= 1 ? Eigen::RowVectorXd(pinv.row(1) / scale) : Eigen::RowVectorXd::Zero(size);
-  d2 = degree >= 2 ? Eigen::RowVectorXd(2.0 * pinv.row(2) / (scale * scale)) : Eigen::RowVectorXd::Zero(size);
+  d2 = degree >= 2 ? Eigen::RowVectorXd(2.0 * pinv.row(2) / (scale * scale))
+                   : Eigen::RowVectorXd::Zero(size);
 }
 
 bool uniform(const Eigen::VectorXd& t) {
@@ -40,11 +41,13 @@ bool uniform(const Eigen::VectorXd& t) {
 
 }  // namespace
 
-void differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const DifferentiatorOptions& options,
-                   Eigen::MatrixXd& yd, Eigen::MatrixXd& ydd) {
+void differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
+                   const DifferentiatorOptions& options, Eigen::MatrixXd& yd,
+                   Eigen::MatrixXd& ydd) {
   const Eigen::Index n = t.size();
   if (n < 2) throw_data("", "differentiation needs at least two samples");
-  if (options.half_window < 1 || options.degree < 1) throw_usage("differentiator needs half_window >= 1 and degree >= 1");
+  if (options.half_window < 1 || options.degree < 1)
+    throw_usage("differentiator needs half_window >= 1 and degree >= 1");
   const Eigen::Index size = std::min<Eigen::Index>(2 * options.half_window + 1, n);
   const int degree = static_cast<int>(std::min<Eigen::Index>(options.degree, size - 1));
   const Eigen::Index k = options.half_window;
@@ -52,7 +55,8 @@ void differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Dif
   ydd.resize(n, y.cols());
   // On an even grid the filters depend only on the sample's place in its window.
   const bool even = uniform(t);
-  std::vector<Eigen::RowVectorXd> cache1(static_cast<std::size_t>(size)), cache2(static_cast<std::size_t>(size));
+  std::vector<Eigen::RowVectorXd> cache1(static_cast<std::size_t>(size)),
+      cache2(static_cast<std::size_t>(size));
   std::vector<bool> cached(static_cast<std::size_t>(size), false);
   Eigen::RowVectorXd own1, own2;
   for (Eigen::Index j = 0; j < n; ++j) {

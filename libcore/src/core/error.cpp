@@ -22,14 +22,17 @@ std::string render(std::string_view message, const ShowParameter& show) {
   out.reserve(message.size());
   for (std::size_t at = 0; at < message.size();) {
     const std::size_t open = message.find(mark, at);
-    const std::size_t middle = open == std::string_view::npos ? open : message.find(split, open + 1);
-    const std::size_t close = middle == std::string_view::npos ? middle : message.find(mark, middle + 1);
+    const std::size_t middle =
+        open == std::string_view::npos ? open : message.find(split, open + 1);
+    const std::size_t close =
+        middle == std::string_view::npos ? middle : message.find(mark, middle + 1);
     if (close == std::string_view::npos) {
       out.append(message.substr(at));
       break;
     }
     out.append(message.substr(at, open - at));
-    out.append(show(message.substr(open + 1, middle - open - 1), message.substr(middle + 1, close - middle - 1)));
+    out.append(show(message.substr(open + 1, middle - open - 1),
+                    message.substr(middle + 1, close - middle - 1)));
     at = close + 1;
   }
   return out;

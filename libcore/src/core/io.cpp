@@ -2,14 +2,14 @@
 
 #include "dmptk/core/error.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <filesystem>
-#include <unistd.h>
 
 namespace dmptk {
 
@@ -46,8 +46,15 @@ Input Input::from_string(std::string data, std::string name) {
 }
 
 Input::Input(Input&& o) noexcept
-    : fd_(o.fd_), owns_(o.owns_), name_(std::move(o.name_)), buffer_(std::move(o.buffer_)),
-      begin_(o.begin_), end_(o.end_), eof_(o.eof_), line_(o.line_), consumed_(o.consumed_) {
+    : fd_(o.fd_),
+      owns_(o.owns_),
+      name_(std::move(o.name_)),
+      buffer_(std::move(o.buffer_)),
+      begin_(o.begin_),
+      end_(o.end_),
+      eof_(o.eof_),
+      line_(o.line_),
+      consumed_(o.consumed_) {
   o.fd_ = -1;
   o.owns_ = false;
 }
@@ -109,7 +116,8 @@ bool Input::next_line(std::string_view& line) {
     const void* nl = scanned < end_ ? std::memchr(start, '\n', end_ - scanned) : nullptr;
     if (nl != nullptr) {
       const char* p = static_cast<const char*>(nl);
-      line = std::string_view(buffer_.data() + begin_, static_cast<std::size_t>(p - (buffer_.data() + begin_)));
+      line = std::string_view(buffer_.data() + begin_,
+                              static_cast<std::size_t>(p - (buffer_.data() + begin_)));
       begin_ = static_cast<std::size_t>(p - buffer_.data()) + 1;
       ++line_;
       return true;
@@ -164,7 +172,10 @@ std::size_t Input::read(void* destination, std::size_t n) {
 // ---- Output -----------------------------------------------------------------
 
 Output::Output(int fd, std::string name, std::string temp, std::string target, bool to_memory)
-    : fd_(fd), name_(std::move(name)), temp_(std::move(temp)), target_(std::move(target)),
+    : fd_(fd),
+      name_(std::move(name)),
+      temp_(std::move(temp)),
+      target_(std::move(target)),
       memory_(to_memory) {
   buffer_.reserve(chunk);
 }
@@ -185,7 +196,9 @@ Output Output::open(const std::string& path) {
   }
   // Through a symbolic link, the file it names is replaced, not the link.
   std::error_code ec;
-  const std::filesystem::path resolved = std::filesystem::is_symlink(path, ec) ? std::filesystem::weakly_canonical(path, ec) : std::filesystem::path(path);
+  const std::filesystem::path resolved = std::filesystem::is_symlink(path, ec)
+                                             ? std::filesystem::weakly_canonical(path, ec)
+                                             : std::filesystem::path(path);
   std::filesystem::path target = ec ? std::filesystem::path(path) : resolved;
   std::filesystem::path dir = target.parent_path();
   std::string pattern = (dir.empty() ? std::string(".") : dir.string()) + "/." +
@@ -202,8 +215,12 @@ Output Output::open(const std::string& path) {
 }
 
 Output::Output(Output&& o) noexcept
-    : fd_(o.fd_), name_(std::move(o.name_)), temp_(std::move(o.temp_)),
-      target_(std::move(o.target_)), memory_(o.memory_), text_(std::move(o.text_)),
+    : fd_(o.fd_),
+      name_(std::move(o.name_)),
+      temp_(std::move(o.temp_)),
+      target_(std::move(o.target_)),
+      memory_(o.memory_),
+      text_(std::move(o.text_)),
       buffer_(std::move(o.buffer_)) {
   o.fd_ = -1;
   o.temp_.clear();
@@ -238,8 +255,7 @@ Output::~Output() {
   if (temp_.empty() && !memory_ && fd_ >= 0) {
     try {
       drain();
-    } catch (...) {
-    }
+    } catch (...) {}
     if (fd_ > STDERR_FILENO) ::close(fd_);  // a device opened by open(), not standard output
     fd_ = -1;
   }
@@ -314,7 +330,8 @@ void sync_directory(const std::string& path) {
   // The rename is durable once the directory that holds the name is synced.
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;  // the file itself is synced; a directory we cannot open cannot be synced either
+  if (fd < 0)
+    return;  // the file itself is synced; a directory we cannot open cannot be synced either
   ::fsync(fd);
   ::close(fd);
 }

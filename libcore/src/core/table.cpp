@@ -50,7 +50,8 @@ std::optional<double> Table::meta_number(std::string_view key) const {
 void Table::expect_kind(std::string_view kind) const {
   auto k = meta("kind");
   if (k && *k != kind)
-    throw_data(origin, "expected a table of kind=" + std::string(kind) + ", got kind=" + std::string(*k));
+    throw_data(origin,
+               "expected a table of kind=" + std::string(kind) + ", got kind=" + std::string(*k));
 }
 
 bool valid_name(std::string_view name) {
@@ -95,10 +96,14 @@ std::optional<double> parse_number(std::string_view text, std::string* why) {
   if (s.empty()) return fail("empty field where a number is expected");
   const char* first = s.data() + (s.front() == '+' ? 1 : 0);
   const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), value);
-  if (s.front() == '+' && s.size() > 1 && (s[1] == '+' || s[1] == '-')) return fail(printable(s) + " is not a number");
-  if (ec == std::errc::result_out_of_range) return fail(printable(s) + " is out of the range of a double");
-  if (ec == std::errc() && ptr == s.data() + s.size() && std::isnan(value)) return fail("NaN is not allowed");
-  if (ec == std::errc() && ptr == s.data() + s.size() && std::isinf(value)) return fail("infinity is not allowed");
+  if (s.front() == '+' && s.size() > 1 && (s[1] == '+' || s[1] == '-'))
+    return fail(printable(s) + " is not a number");
+  if (ec == std::errc::result_out_of_range)
+    return fail(printable(s) + " is out of the range of a double");
+  if (ec == std::errc() && ptr == s.data() + s.size() && std::isnan(value))
+    return fail("NaN is not allowed");
+  if (ec == std::errc() && ptr == s.data() + s.size() && std::isinf(value))
+    return fail("infinity is not allowed");
   return fail(printable(s) + " is not a number");
 }
 
@@ -119,7 +124,8 @@ std::vector<std::string> split_commas(std::string_view text) {
   std::vector<std::string> out;
   for (std::size_t start = 0;;) {
     const std::size_t comma = text.find(',', start);
-    out.emplace_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    out.emplace_back(text.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
     if (comma == std::string_view::npos) return out;
     start = comma + 1;
   }

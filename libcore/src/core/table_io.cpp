@@ -19,7 +19,8 @@ bool blank(std::string_view line) {
 
 void check_line_end(const Input& in, std::string_view line) {
   if (!line.empty() && line.back() == '\r')
-    throw_data(in.location(), "CRLF line end (carriage return before newline); convert the file with dos2unix");
+    throw_data(in.location(),
+               "CRLF line end (carriage return before newline); convert the file with dos2unix");
 }
 
 std::string_view trim(std::string_view s) {
@@ -51,14 +52,16 @@ std::vector<std::string> split_header(std::string_view line) {
   std::size_t start = 0;
   for (;;) {
     std::size_t comma = line.find(',', start);
-    names.emplace_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    names.emplace_back(trim(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
   return names;
 }
 
-[[noreturn]] void bad_field(const Input& in, const Table& t, std::size_t column, std::string_view field) {
+[[noreturn]] void bad_field(const Input& in, const Table& t, std::size_t column,
+                            std::string_view field) {
   std::string why;
   parse_number(field, &why);
   if (why.empty()) why = "malformed number";
@@ -68,7 +71,8 @@ std::vector<std::string> split_header(std::string_view line) {
 [[noreturn]] void wrong_field_count(const Input& in, std::string_view line, std::size_t expected) {
   std::size_t fields = 1;
   for (char c : line) fields += (c == ',');
-  throw_data(in.location(), "row has " + std::to_string(fields) + (fields == 1 ? " field" : " fields") + ", header has " +
+  throw_data(in.location(), "row has " + std::to_string(fields) +
+                                (fields == 1 ? " field" : " fields") + ", header has " +
                                 std::to_string(expected));
 }
 
@@ -102,15 +106,18 @@ Table read_text_table(Input& in) {
   while (in.next_line(line)) {
     if (blank(line)) break;
     check_line_end(in, line);
-    if (line[0] == '#') throw_data(in.location(), "comment line inside a table (comments go before the header)");
+    if (line[0] == '#')
+      throw_data(in.location(), "comment line inside a table (comments go before the header)");
     const char* p = line.data();
     const char* end = p + line.size();
     for (std::size_t j = 0; j < ncols; ++j) {
-      const char* q = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
+      const char* q =
+          static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
       if (q == nullptr) q = end;
       if (q == end && j + 1 < ncols) wrong_field_count(in, line, ncols);
       double v = 0;
-      if (!read_number(p, q, v)) bad_field(in, table, j, std::string_view(p, static_cast<std::size_t>(q - p)));
+      if (!read_number(p, q, v))
+        bad_field(in, table, j, std::string_view(p, static_cast<std::size_t>(q - p)));
       if (static_cast<Eigen::Index>(j) == t_col) {
         if (rows > 0 && !(v > previous_t))
           throw_data(in.location(), "t is not increasing (" + format_number(v) + " after " +
@@ -142,7 +149,8 @@ class BinaryReader {
   std::uint32_t u32(const char* section) {
     unsigned char b[4];
     bytes(b, 4, section);
-    return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+    return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 |
+           std::uint32_t(b[3]) << 24;
   }
   std::uint64_t u64(const char* section) {
     std::uint64_t lo = u32(section);
@@ -179,10 +187,12 @@ Table read_binary_table(Input& in) {
   table.origin = r.where();
   char magic[8];
   r.bytes(magic, 8, "magic");
-  if (std::memcmp(magic, binary_magic, 8) != 0) throw_data(table.origin, "not a dmptk binary table (wrong magic)");
+  if (std::memcmp(magic, binary_magic, 8) != 0)
+    throw_data(table.origin, "not a dmptk binary table (wrong magic)");
   std::uint32_t version = r.u32("version");
   if (version != binary_version)
-    throw_data(table.origin, "binary table version " + std::to_string(version) + " is not supported (this reader knows 1)");
+    throw_data(table.origin, "binary table version " + std::to_string(version) +
+                                 " is not supported (this reader knows 1)");
   std::uint32_t nmeta = r.u32("metadata count");
   if (nmeta > 100000) throw_data(r.where(), "implausible metadata count");
   for (std::uint32_t i = 0; i < nmeta; ++i) {
@@ -197,10 +207,12 @@ Table read_binary_table(Input& in) {
   if (nnotes > 100000) throw_data(r.where(), "implausible notes count");
   for (std::uint32_t i = 0; i < nnotes; ++i) {
     table.notes.push_back(r.text("notes"));
-    if (table.notes.back().find('\n') != std::string::npos) throw_data(r.where(), "newline in a note");
+    if (table.notes.back().find('\n') != std::string::npos)
+      throw_data(r.where(), "newline in a note");
   }
   std::uint32_t ncols = r.u32("column count");
-  if (ncols == 0 || ncols > 1000000) throw_data(r.where(), "implausible column count " + std::to_string(ncols));
+  if (ncols == 0 || ncols > 1000000)
+    throw_data(r.where(), "implausible column count " + std::to_string(ncols));
   for (std::uint32_t i = 0; i < ncols; ++i) table.columns.push_back(r.text("column names"));
   validate_names(table.columns, r.where());
   std::uint64_t nrows = r.u64("row count");
@@ -211,23 +223,27 @@ Table read_binary_table(Input& in) {
   std::vector<double> values;
   std::uint64_t have = 0;
   while (have < count) {
-    std::uint64_t step = std::min<std::uint64_t>(count - have, std::max<std::uint64_t>(have, 1u << 20));
+    std::uint64_t step =
+        std::min<std::uint64_t>(count - have, std::max<std::uint64_t>(have, 1u << 20));
     values.resize(have + step);
     std::size_t got = in.read(values.data() + have, step * 8);
     if (got != step * 8)
-      throw_data(r.where(), "binary table truncated in data (" + std::to_string(nrows) + " rows of " +
-                                std::to_string(ncols) + " columns announced)");
+      throw_data(r.where(), "binary table truncated in data (" + std::to_string(nrows) +
+                                " rows of " + std::to_string(ncols) + " columns announced)");
     have += step;
   }
   from_little_endian(values.data(), values.size());
-  table.data = Eigen::Map<RowMatrix>(values.data(), static_cast<Eigen::Index>(nrows), static_cast<Eigen::Index>(ncols));
+  table.data = Eigen::Map<RowMatrix>(values.data(), static_cast<Eigen::Index>(nrows),
+                                     static_cast<Eigen::Index>(ncols));
   const Eigen::Index t_col = table.column_index("t");
   for (Eigen::Index i = 0; i < table.rows(); ++i)
     for (Eigen::Index j = 0; j < table.cols(); ++j) {
       double v = table.data(i, j);
       if (!std::isfinite(v))
-        throw_data(data_start, "row " + std::to_string(i + 1) + ", column '" + table.columns[static_cast<std::size_t>(j)] +
-                                   "': " + (std::isnan(v) ? "NaN is not allowed" : "infinity is not allowed"));
+        throw_data(data_start,
+                   "row " + std::to_string(i + 1) + ", column '" +
+                       table.columns[static_cast<std::size_t>(j)] +
+                       "': " + (std::isnan(v) ? "NaN is not allowed" : "infinity is not allowed"));
       if (j == t_col && i > 0 && !(v > table.data(i - 1, j)))
         throw_data(data_start, "row " + std::to_string(i + 1) + ": t is not increasing");
     }
@@ -246,13 +262,16 @@ void put_text(Output& out, const std::string& s) {
 void check_writable(const Table& table) {
   for (const auto& [k, v] : table.metadata) {
     if (!valid_name(k)) throw_data(table.origin, "cannot write illegal metadata key '" + k + "'");
-    if (v.find('\n') != std::string::npos) throw_data(table.origin, "cannot write a newline in metadata " + k);
+    if (v.find('\n') != std::string::npos)
+      throw_data(table.origin, "cannot write a newline in metadata " + k);
   }
   for (const auto& n : table.notes)
-    if (n.find('\n') != std::string::npos) throw_data(table.origin, "cannot write a newline in a note");
+    if (n.find('\n') != std::string::npos)
+      throw_data(table.origin, "cannot write a newline in a note");
   if (static_cast<std::size_t>(table.cols()) != table.columns.size())
-    throw_data(table.origin, "internal: table has " + std::to_string(table.cols()) + " data columns and " +
-                                 std::to_string(table.columns.size()) + " names");
+    throw_data(table.origin, "internal: table has " + std::to_string(table.cols()) +
+                                 " data columns and " + std::to_string(table.columns.size()) +
+                                 " names");
 }
 
 void write_header(Output& out, const std::vector<std::pair<std::string, std::string>>& metadata,

@@ -10,8 +10,8 @@ Trajectory trajectory_from_table(const Table& table, Eigen::Index min_samples) {
   const Eigen::Index t_col = table.column_index("t");
   if (t_col < 0) throw_data(where, "a trajectory needs a t column (time in seconds)");
   if (table.rows() < min_samples)
-    throw_data(where, "a trajectory needs at least " + std::to_string(min_samples) + " samples, this one has " +
-                          std::to_string(table.rows()));
+    throw_data(where, "a trajectory needs at least " + std::to_string(min_samples) +
+                          " samples, this one has " + std::to_string(table.rows()));
   Trajectory tr;
   tr.t = table.data.col(t_col);
   std::vector<Eigen::Index> pos, vel, acc;
@@ -29,14 +29,17 @@ Trajectory trajectory_from_table(const Table& table, Eigen::Index min_samples) {
       pos.push_back(col);
     }
   }
-  if (tr.dofs.empty()) throw_data(where, "a trajectory needs at least one degree-of-freedom column besides t");
-  auto match = [&](const std::vector<std::pair<std::string, Eigen::Index>>& named, const char* prefix,
-                   Eigen::MatrixXd& out) {
+  if (tr.dofs.empty())
+    throw_data(where, "a trajectory needs at least one degree-of-freedom column besides t");
+  auto match = [&](const std::vector<std::pair<std::string, Eigen::Index>>& named,
+                   const char* prefix, Eigen::MatrixXd& out) {
     if (named.empty()) return;
     for (const auto& [dof, col] : named) {
       bool known = false;
       for (const auto& d : tr.dofs) known |= (d == dof);
-      if (!known) throw_data(where, std::string("column ") + prefix + dof + " has no position column '" + dof + "'");
+      if (!known)
+        throw_data(where,
+                   std::string("column ") + prefix + dof + " has no position column '" + dof + "'");
     }
     out.resize(table.rows(), static_cast<Eigen::Index>(tr.dofs.size()));
     for (std::size_t i = 0; i < tr.dofs.size(); ++i) {
@@ -44,13 +47,14 @@ Trajectory trajectory_from_table(const Table& table, Eigen::Index min_samples) {
       for (const auto& [dof, col] : named)
         if (dof == tr.dofs[i]) found = col;
       if (found < 0)
-        throw_data(where, std::string("derivative columns ") + prefix + "* are given for some DOFs but not for '" +
-                              tr.dofs[i] + "'");
+        throw_data(where, std::string("derivative columns ") + prefix +
+                              "* are given for some DOFs but not for '" + tr.dofs[i] + "'");
       out.col(static_cast<Eigen::Index>(i)) = table.data.col(found);
     }
   };
   tr.y.resize(table.rows(), static_cast<Eigen::Index>(tr.dofs.size()));
-  for (std::size_t i = 0; i < pos.size(); ++i) tr.y.col(static_cast<Eigen::Index>(i)) = table.data.col(pos[i]);
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    tr.y.col(static_cast<Eigen::Index>(i)) = table.data.col(pos[i]);
   match(vel_named, "yd.", tr.yd);
   match(acc_named, "ydd.", tr.ydd);
   for (const auto& kv : table.metadata)

@@ -22,7 +22,9 @@ std::string constants_problem(const DmpConstants& c, int basis) {
   return "";
 }
 
-const char* to_string(ForcingScale scale) { return scale == ForcingScale::none ? "none" : "amplitude"; }
+const char* to_string(ForcingScale scale) {
+  return scale == ForcingScale::none ? "none" : "amplitude";
+}
 
 Basis::Basis(int size, const DmpConstants& constants) : centres_(size), widths_(size) {
   // Centres equally spaced in time over [0, tau]: c_k = exp(-alpha_x (k-1)/(N-1)).
@@ -38,7 +40,8 @@ Basis::Basis(int size, const DmpConstants& constants) : centres_(size), widths_(
     widths_[size - 1] = widths_[size - 2];
 }
 
-void Basis::normalised(double x, Eigen::Ref<Eigen::VectorXd> phi, Eigen::Ref<Eigen::VectorXd> dphi_dx,
+void Basis::normalised(double x, Eigen::Ref<Eigen::VectorXd> phi,
+                       Eigen::Ref<Eigen::VectorXd> dphi_dx,
                        Eigen::Ref<Eigen::VectorXd> scratch) const {
   // Psi_k up to a common factor exp(-m), which cancels in the ratios.
   scratch.array() = -widths_.array() * (x - centres_.array()).square();
@@ -66,8 +69,8 @@ void Basis::activations(const Eigen::VectorXd& x, Eigen::MatrixXd& psi) const {
   for (Eigen::Index i = 0; i < psi.size(); ++i) v[i] = std::exp(v[i]);
 }
 
-void Basis::normalised(const Eigen::VectorXd& x, Eigen::MatrixXd& phi, Eigen::MatrixXd& dphi_dx, Eigen::VectorXd& sum,
-                       Eigen::VectorXd& dsum) const {
+void Basis::normalised(const Eigen::VectorXd& x, Eigen::MatrixXd& phi, Eigen::MatrixXd& dphi_dx,
+                       Eigen::VectorXd& sum, Eigen::VectorXd& dsum) const {
   activations(x, phi);
   dphi_dx.resize(x.size(), size());
   for (int k = 0; k < size(); ++k)
@@ -76,7 +79,8 @@ void Basis::normalised(const Eigen::VectorXd& x, Eigen::MatrixXd& phi, Eigen::Ma
   dsum = dphi_dx.rowwise().sum();
   for (int k = 0; k < size(); ++k) {
     phi.col(k).array() /= sum.array();
-    dphi_dx.col(k).array() = (dphi_dx.col(k).array() - phi.col(k).array() * dsum.array()) / sum.array();
+    dphi_dx.col(k).array() =
+        (dphi_dx.col(k).array() - phi.col(k).array() * dsum.array()) / sum.array();
   }
   for (Eigen::Index i = 0; i < x.size(); ++i)
     if (!(sum[i] > 1e-250)) {
@@ -94,17 +98,21 @@ void Dmp::check(const std::string& where) const {
   const auto d = static_cast<Eigen::Index>(dofs.size());
   if (y0.size() != d || g.size() != d || w.cols() != d)
     throw_data(where, "internal: DMP sizes disagree with its DOF count");
-  if (std::string why = constants_problem(constants, basis_size()); !why.empty()) throw_data(where, why);
+  if (std::string why = constants_problem(constants, basis_size()); !why.empty())
+    throw_data(where, why);
   if (!(std::isfinite(tau) && tau > 0)) throw_data(where, "tau must be a positive number");
-  if (!y0.allFinite() || !g.allFinite() || !w.allFinite()) throw_data(where, "DMP parameters must be finite");
+  if (!y0.allFinite() || !g.allFinite() || !w.allFinite())
+    throw_data(where, "DMP parameters must be finite");
   if (constants.forcing_scale == ForcingScale::amplitude)
     for (Eigen::Index i = 0; i < d; ++i)
       if (g[i] == y0[i])
-        throw_data(where, "forcing_scale=amplitude needs g != y0 (DOF '" + dofs[static_cast<std::size_t>(i)] + "')");
+        throw_data(where, "forcing_scale=amplitude needs g != y0 (DOF '" +
+                              dofs[static_cast<std::size_t>(i)] + "')");
 }
 
 bool is_dmp_constant_key(std::string_view key) {
-  for (const char* k : {"kind", "alpha_z", "beta_z", "alpha_x", "basis", "width_scale", "forcing_scale"})
+  for (const char* k :
+       {"kind", "alpha_z", "beta_z", "alpha_x", "basis", "width_scale", "forcing_scale"})
     if (key == k) return true;
   return false;
 }
@@ -125,7 +133,9 @@ Table dmps_to_table(const std::vector<Dmp>& dmps) {
   for (const auto& [k, v] : first.extra_metadata)
     if (!is_dmp_constant_key(k)) table.set_meta(k, v);
   table.columns.push_back("tau");
-  auto named = [](std::string prefix, const std::string& dof) { return prefix.append(".").append(dof); };
+  auto named = [](std::string prefix, const std::string& dof) {
+    return prefix.append(".").append(dof);
+  };
   for (const auto& dof : first.dofs) table.columns.push_back(named("y0", dof));
   for (const auto& dof : first.dofs) table.columns.push_back(named("g", dof));
   for (const auto& dof : first.dofs)
@@ -135,10 +145,12 @@ Table dmps_to_table(const std::vector<Dmp>& dmps) {
       table.columns.push_back(named(weight, dof));
     }
   for (const auto& [name, value] : first.parameters) table.columns.push_back(name);
-  table.data.resize(static_cast<Eigen::Index>(dmps.size()), static_cast<Eigen::Index>(table.columns.size()));
+  table.data.resize(static_cast<Eigen::Index>(dmps.size()),
+                    static_cast<Eigen::Index>(table.columns.size()));
   for (std::size_t r = 0; r < dmps.size(); ++r) {
     const Dmp& m = dmps[r];
-    if (m.dofs != first.dofs || m.basis_size() != n || m.parameters.size() != first.parameters.size())
+    if (m.dofs != first.dofs || m.basis_size() != n ||
+        m.parameters.size() != first.parameters.size())
       throw_data("", "internal: DMP rows of one table must share DOFs, basis and parameters");
     auto row = table.data.row(static_cast<Eigen::Index>(r));
     Eigen::Index c = 0;
@@ -186,10 +198,12 @@ std::vector<Dmp> dmps_from_table(const Table& table) {
       y0_col[name.substr(3)] = col;
     } else if (name.starts_with("g.") && name.size() > 2) {
       g_col[name.substr(2)] = col;
-    } else if (name.size() > 1 && name[0] == 'w' && std::isdigit(static_cast<unsigned char>(name[1]))) {
+    } else if (name.size() > 1 && name[0] == 'w' &&
+               std::isdigit(static_cast<unsigned char>(name[1]))) {
       std::size_t dot = name.find('.');
       std::string digits = name.substr(1, dot == std::string::npos ? std::string::npos : dot - 1);
-      bool numeric = !digits.empty() && digits.size() < 6 && digits.find_first_not_of("0123456789") == std::string::npos;
+      bool numeric = !digits.empty() && digits.size() < 6 &&
+                     digits.find_first_not_of("0123456789") == std::string::npos;
       if (dot == std::string::npos || dot + 1 == name.size() || !numeric || digits[0] == '0') {
         params.emplace_back(name, col);  // not a weight column, e.g. "w2"
         continue;
@@ -205,19 +219,23 @@ std::vector<Dmp> dmps_from_table(const Table& table) {
   for (const auto& dof : dofs) {
     if (!g_col.count(dof)) throw_data(where, "no column g." + dof + " for DOF '" + dof + "'");
     auto it = w_col.find(dof);
-    if (it == w_col.end()) throw_data(where, "no weight columns w<k>." + dof + " for DOF '" + dof + "'");
+    if (it == w_col.end())
+      throw_data(where, "no weight columns w<k>." + dof + " for DOF '" + dof + "'");
     int count = static_cast<int>(it->second.size());
     if (it->second.rbegin()->first != count)
-      throw_data(where, "weights of DOF '" + dof + "' are not numbered 1.." + std::to_string(count));
+      throw_data(where,
+                 "weights of DOF '" + dof + "' are not numbered 1.." + std::to_string(count));
     if (n >= 0 && count != n) throw_data(where, "DOFs have different numbers of weights");
     n = count;
   }
   for (const auto& [dof, cols] : g_col)
     if (!y0_col.count(dof)) throw_data(where, "column g." + dof + " has no matching y0." + dof);
   for (const auto& [dof, cols] : w_col)
-    if (!y0_col.count(dof)) throw_data(where, "weight columns for '" + dof + "' have no matching y0." + dof);
+    if (!y0_col.count(dof))
+      throw_data(where, "weight columns for '" + dof + "' have no matching y0." + dof);
   if (auto b = table.meta_number("basis"); b && *b != n)
-    throw_data(where, "metadata basis=" + format_number(*b) + " but the table has " + std::to_string(n) + " weights per DOF");
+    throw_data(where, "metadata basis=" + format_number(*b) + " but the table has " +
+                          std::to_string(n) + " weights per DOF");
   if (std::string why = constants_problem(c, n); !why.empty()) throw_data(where, why);
 
   std::vector<std::pair<std::string, std::string>> extra;

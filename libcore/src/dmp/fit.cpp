@@ -39,7 +39,8 @@ namespace {
 // Residual of one sample in trajectory space: s_j . p - y_j, linear in p = [y0, g, v].
 class SampleResidual final : public ceres::CostFunction {
  public:
-  SampleResidual(const double* sensitivity, int size, double target) : s_(sensitivity), target_(target) {
+  SampleResidual(const double* sensitivity, int size, double target)
+      : s_(sensitivity), target_(target) {
     set_num_residuals(1);
     mutable_parameter_block_sizes()->push_back(size);
   }
@@ -87,7 +88,8 @@ double median(Eigen::VectorXd v) {
 
 // Columns: response of y(t_j) to y0, to g and to each v_k = amplitude * w_k, all
 // through the same discrete integrator that dmp-run uses (so the fit is exact for it).
-Eigen::MatrixXd sensitivities(const Trajectory& demo, const DmpConstants& constants, int basis, double tau) {
+Eigen::MatrixXd sensitivities(const Trajectory& demo, const DmpConstants& constants, int basis,
+                              double tau) {
   Dmp unit;
   unit.constants = constants;
   unit.constants.forcing_scale = ForcingScale::none;
@@ -107,8 +109,8 @@ Eigen::MatrixXd sensitivities(const Trajectory& demo, const DmpConstants& consta
 }
 
 // Samples from `measured` on are the rest tail, where the target is the goal itself: y(t) - g = 0.
-void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const FitOptions& options, Dmp& dmp,
-                          const Eigen::VectorXd& amplitude) {
+void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const FitOptions& options,
+                          Dmp& dmp, const Eigen::VectorXd& amplitude) {
   detail::quiet_ceres();
   const int n = dmp.basis_size();
   const int size = n + 2;
@@ -128,8 +130,10 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
     double scale = options.loss_scale;
     if (scale < 0) {
       const double sigma = 1.4826 * median((residual.array() - median(residual)).abs().matrix());
-      const double range = demo.y.col(d).head(measured).maxCoeff() - demo.y.col(d).head(measured).minCoeff();
-      scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) * std::max(sigma, 1e-9 * range + 1e-12);
+      const double range =
+          demo.y.col(d).head(measured).maxCoeff() - demo.y.col(d).head(measured).minCoeff();
+      scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) *
+              std::max(sigma, 1e-9 * range + 1e-12);
     }
     std::unique_ptr<ceres::LossFunction> loss;
     if (options.loss == RobustLoss::huber) loss = std::make_unique<ceres::HuberLoss>(scale);
@@ -138,10 +142,13 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
     problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
     for (Eigen::Index j = 0; j < rows.rows(); ++j)
-      problem.AddResidualBlock(new SampleResidual(rows.row(j).data(), size, target[j]), loss.get(), p.data());
-    if (lambda > 0) problem.AddResidualBlock(new RidgeResidual(size, std::sqrt(lambda)), nullptr, p.data());
+      problem.AddResidualBlock(new SampleResidual(rows.row(j).data(), size, target[j]), loss.get(),
+                               p.data());
+    if (lambda > 0)
+      problem.AddResidualBlock(new RidgeResidual(size, std::sqrt(lambda)), nullptr, p.data());
     // Without a rest tail nothing separates g from the last weights: keep g at the last sample.
-    if (measured == demo.samples()) problem.SetManifold(p.data(), new ceres::SubsetManifold(size, {1}));
+    if (measured == demo.samples())
+      problem.SetManifold(p.data(), new ceres::SubsetManifold(size, {1}));
     ceres::Solver::Options solver;
     solver.linear_solver_type = ceres::DENSE_QR;
     solver.max_num_iterations = options.max_iterations;
@@ -153,14 +160,17 @@ void fit_trajectory_space(const Trajectory& demo, Eigen::Index measured, const F
     ceres::Solver::Summary summary;
     ceres::Solve(solver, &problem, &summary);
     if (!summary.IsSolutionUsable() || !p.allFinite())
-      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] + "' failed: " + summary.message);
+      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] +
+                         "' failed: " + summary.message);
     dmp.y0[d] = p[0];
     dmp.g[d] = p[1];
     // The fit is linear in v = amplitude * w; with amplitude scaling, w follows the refined g - y0.
-    const double divisor = dmp.constants.forcing_scale == ForcingScale::amplitude ? p[1] - p[0] : amplitude[d];
+    const double divisor =
+        dmp.constants.forcing_scale == ForcingScale::amplitude ? p[1] - p[0] : amplitude[d];
     if (divisor == 0)
-      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] + "' moved g onto y0; use " +
-                     parameter("forcing-scale", "the forcing scale") + " none");
+      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] +
+                         "' moved g onto y0; use " +
+                         parameter("forcing-scale", "the forcing scale") + " none");
     dmp.w.col(d) = p.tail(n) / divisor;
   }
 }
@@ -170,15 +180,17 @@ bool reserved_parameter(const std::string& key) {
   if (is_dmp_constant_key(key)) return true;
   for (const char* r : {"fit", "sample_dt", "tau", "t"})
     if (key == r) return true;
-  return key.starts_with("y0.") || key.starts_with("g.") || (key.size() > 1 && key[0] == 'w' && std::isdigit(static_cast<unsigned char>(key[1])));
+  return key.starts_with("y0.") || key.starts_with("g.") ||
+         (key.size() > 1 && key[0] == 'w' && std::isdigit(static_cast<unsigned char>(key[1])));
 }
 
 // Normal equations of eq. (4)'s columns phi_k(x) x over every phase in
 // `phase` (the first `measured` rows have targets, the rest target 0): returns
 // A (lower triangle) and adds the right-hand sides to rhs. Accumulated over
 // blocks of rows, so memory stays small whatever the length of the demonstration.
-Eigen::MatrixXd ls_normal_matrix(const Basis& basis, const Eigen::VectorXd& phase, Eigen::Index measured_rows,
-                                 const Eigen::MatrixXd& targets, Eigen::MatrixXd& rhs) {
+Eigen::MatrixXd ls_normal_matrix(const Basis& basis, const Eigen::VectorXd& phase,
+                                 Eigen::Index measured_rows, const Eigen::MatrixXd& targets,
+                                 Eigen::MatrixXd& rhs) {
   const int n = basis.size();
   const Eigen::Index rows = phase.size();
   constexpr Eigen::Index block = 256;
@@ -191,7 +203,9 @@ Eigen::MatrixXd ls_normal_matrix(const Basis& basis, const Eigen::VectorXd& phas
     basis.normalised(x_block, rows_basis, dphi, sum, dsum);
     rows_basis.array().colwise() *= x_block.array();
     normal.selfadjointView<Eigen::Lower>().rankUpdate(rows_basis.transpose());
-    if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
+    if (measured > 0)
+      rhs.noalias() +=
+          rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
   }
   return normal;
 }
@@ -202,7 +216,8 @@ Eigen::VectorXd phases_with_tail(const Eigen::VectorXd& x, double alpha_x, Eigen
   Eigen::VectorXd all(samples + tail);
   all.head(samples) = x;
   for (Eigen::Index k = 1; k <= tail; ++k)
-    all[samples + k - 1] = std::exp(-alpha_x * (1.0 + static_cast<double>(k) / static_cast<double>(samples - 1)));
+    all[samples + k - 1] =
+        std::exp(-alpha_x * (1.0 + static_cast<double>(k) / static_cast<double>(samples - 1)));
   return all;
 }
 
@@ -222,46 +237,52 @@ NormalEquations ls_normal_equations(const Trajectory& demo, const FitOptions& op
   const Eigen::Index samples = demo.samples();
   if (samples < 2) throw_data("", "a demonstration needs at least two samples");
   if (options.basis > samples)
-    throw_data("", std::to_string(options.basis) + " basis functions need at least as many samples; the demonstration has " +
+    throw_data("", std::to_string(options.basis) +
+                       " basis functions need at least as many samples; the demonstration has " +
                        std::to_string(samples));
   const double tau = demo.t[samples - 1] - demo.t[0];
-  if (!(std::isfinite(tau) && tau > 0)) throw_data("", "the demonstration's duration is not a finite positive number of seconds");
+  if (!(std::isfinite(tau) && tau > 0))
+    throw_data("", "the demonstration's duration is not a finite positive number of seconds");
   const Eigen::VectorXd y0 = demo.y.row(0).transpose(), g = demo.y.row(samples - 1).transpose();
   Eigen::MatrixXd velocity, acceleration;
   if (demo.yd.size() == 0 || demo.ydd.size() == 0)
     differentiate(demo.t, demo.y, options.differentiator, velocity, acceleration);
   Eigen::VectorXd x;
   Eigen::MatrixXd targets;
-  forcing_targets(demo.t, demo.y, demo.yd.size() ? demo.yd : velocity, demo.ydd.size() ? demo.ydd : acceleration,
-                  options.constants, tau, g, x, targets);
+  forcing_targets(demo.t, demo.y, demo.yd.size() ? demo.yd : velocity,
+                  demo.ydd.size() ? demo.ydd : acceleration, options.constants, tau, g, x, targets);
   if (options.constants.forcing_scale == ForcingScale::amplitude)
     for (Eigen::Index d = 0; d < targets.cols(); ++d) {
       if (g[d] == y0[d])
-        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" + demo.dofs[static_cast<std::size_t>(d)] +
-                           "' ends where it starts");
+        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" +
+                           demo.dofs[static_cast<std::size_t>(d)] + "' ends where it starts");
       targets.col(d) /= g[d] - y0[d];
     }
   const Basis basis(options.basis, options.constants);
   NormalEquations ne;
   ne.rhs = Eigen::MatrixXd::Zero(options.basis, demo.dof_count());
-  ne.normal = ls_normal_matrix(basis, phases_with_tail(x, options.constants.alpha_x, tail_samples(options.rest_tail, samples)),
-                               samples, targets, ne.rhs);
+  ne.normal = ls_normal_matrix(
+      basis,
+      phases_with_tail(x, options.constants.alpha_x, tail_samples(options.rest_tail, samples)),
+      samples, targets, ne.rhs);
   ne.normal.triangularView<Eigen::StrictlyUpper>() = ne.normal.transpose();
   return ne;
 }
 
 void forcing_targets(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& yd,
-                     const Eigen::MatrixXd& ydd, const DmpConstants& c, double tau, const Eigen::VectorXd& g,
-                     Eigen::VectorXd& x, Eigen::MatrixXd& targets) {
+                     const Eigen::MatrixXd& ydd, const DmpConstants& c, double tau,
+                     const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::MatrixXd& targets) {
   x = (-(c.alpha_x / tau) * (t.array() - t[0])).exp();
   targets.resize(y.rows(), y.cols());
   // Equation (1) with z = tau y' solved for f.
   for (Eigen::Index d = 0; d < y.cols(); ++d)
-    targets.col(d).array() = tau * tau * ydd.col(d).array() -
-                             c.alpha_z * (c.beta_z * (g[d] - y.col(d).array()) - tau * yd.col(d).array());
+    targets.col(d).array() =
+        tau * tau * ydd.col(d).array() -
+        c.alpha_z * (c.beta_z * (g[d] - y.col(d).array()) - tau * yd.col(d).array());
 }
 
-Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator, double tail) {
+Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator,
+                          double tail) {
   Trajectory out = demo;
   if (out.yd.size() == 0 || out.ydd.size() == 0) {
     Eigen::MatrixXd vel, acc;
@@ -279,7 +300,8 @@ Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& d
     m.bottomRows(extra).rowwise() = rest;
   };
   out.t.conservativeResize(n + extra);
-  for (Eigen::Index i = n; i < n + extra; ++i) out.t[i] = demo.t[n - 1] + static_cast<double>(i - n + 1) * dt;
+  for (Eigen::Index i = n; i < n + extra; ++i)
+    out.t[i] = demo.t[n - 1] + static_cast<double>(i - n + 1) * dt;
   const Eigen::RowVectorXd zero = Eigen::RowVectorXd::Zero(demo.y.cols());
   grow(out.y, demo.y.row(n - 1));
   grow(out.yd, zero);
@@ -288,17 +310,20 @@ Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& d
 }
 
 Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
-  if (std::string why = constants_problem(options.constants, options.basis); !why.empty()) throw_usage(why);
+  if (std::string why = constants_problem(options.constants, options.basis); !why.empty())
+    throw_usage(why);
   const Eigen::Index samples = demo.samples();
   if (samples < 2) throw_data("", "a demonstration needs at least two samples");
   if (options.basis > samples)
-    throw_data("", std::to_string(options.basis) + " basis functions need at least as many samples; the demonstration has " +
+    throw_data("", std::to_string(options.basis) +
+                       " basis functions need at least as many samples; the demonstration has " +
                        std::to_string(samples));
   Dmp dmp;
   dmp.constants = options.constants;
   dmp.dofs = demo.dofs;
   dmp.tau = demo.t[samples - 1] - demo.t[0];
-  if (!(std::isfinite(dmp.tau) && dmp.tau > 0 && std::isfinite(dmp.tau / static_cast<double>(samples - 1))))
+  if (!(std::isfinite(dmp.tau) && dmp.tau > 0 &&
+        std::isfinite(dmp.tau / static_cast<double>(samples - 1))))
     throw_data("", "the demonstration's duration is not a finite positive number of seconds");
   dmp.y0 = demo.y.row(0).transpose();
   dmp.g = demo.y.row(samples - 1).transpose();
@@ -310,11 +335,12 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
     amplitude = dmp.g - dmp.y0;
     for (int d = 0; d < dofs; ++d)
       if (amplitude[d] == 0)
-        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" + demo.dofs[static_cast<std::size_t>(d)] +
-                           "' ends where it starts");
+        throw_data("", "forcing_scale=amplitude needs g != y0, but DOF '" +
+                           demo.dofs[static_cast<std::size_t>(d)] + "' ends where it starts");
   }
 
-  if (!(options.rest_tail >= 0 && options.rest_tail <= 10)) throw_usage("the rest tail must be from 0 to 10 (times tau)");
+  if (!(options.rest_tail >= 0 && options.rest_tail <= 10))
+    throw_usage("the rest tail must be from 0 to 10 (times tau)");
   Eigen::MatrixXd velocity, acceleration;
   if (demo.yd.size() == 0 || demo.ydd.size() == 0)
     differentiate(demo.t, demo.y, options.differentiator, velocity, acceleration);
@@ -340,15 +366,19 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
     targets.array().colwise() *= x.array();
     Eigen::VectorXd denominator = Eigen::VectorXd::Zero(n);
     for (Eigen::Index start = 0; start < rows; start += block) {
-      const Eigen::Index len = std::min(block, rows - start), measured = std::clamp<Eigen::Index>(samples - start, 0, len);
+      const Eigen::Index len = std::min(block, rows - start),
+                         measured = std::clamp<Eigen::Index>(samples - start, 0, len);
       x_block = phase_all.segment(start, len);
       basis.activations(x_block, rows_basis);
       denominator.noalias() += rows_basis.transpose() * x_block.array().square().matrix();
-      if (measured > 0) rhs.noalias() += rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
+      if (measured > 0)
+        rhs.noalias() +=
+            rows_basis.topRows(measured).transpose() * targets.middleRows(start, measured);
     }
     for (int k = 0; k < n; ++k) {
       if (!(denominator[k] > 0))
-        throw_data("", "basis function " + std::to_string(k + 1) + " covers no sample; use fewer basis functions");
+        throw_data("", "basis function " + std::to_string(k + 1) +
+                           " covers no sample; use fewer basis functions");
       v.row(k) = rhs.row(k) / denominator[k];
     }
   } else {
@@ -357,13 +387,14 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
     v = solve_ridge(regularised, rhs, options.ridge);
   }
   dmp.w = v * amplitude.cwiseInverse().asDiagonal();
-  if (!dmp.w.allFinite()) throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");
+  if (!dmp.w.allFinite())
+    throw_data("", "the fit gave non-finite weights; try fewer basis functions or a larger ridge");
   if (options.method == FitMethod::ceres) {
     Trajectory differentiated = demo;  // with the derivatives above, so they are not computed again
     differentiated.yd = yd;
     differentiated.ydd = ydd;
-    fit_trajectory_space(with_rest_tail(differentiated, options.differentiator, options.rest_tail), samples, options,
-                         dmp, amplitude);
+    fit_trajectory_space(with_rest_tail(differentiated, options.differentiator, options.rest_tail),
+                         samples, options, dmp, amplitude);
   }
 
   for (const auto& [key, value] : demo.metadata) {
@@ -371,7 +402,8 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
     if (auto number = parse_number(value)) dmp.parameters.emplace_back(key, *number);
   }
   dmp.extra_metadata.emplace_back("fit", to_string(options.method));
-  dmp.extra_metadata.emplace_back("sample_dt", format_number(dmp.tau / static_cast<double>(samples - 1)));
+  dmp.extra_metadata.emplace_back("sample_dt",
+                                  format_number(dmp.tau / static_cast<double>(samples - 1)));
   return dmp;
 }
 
@@ -382,7 +414,9 @@ FitReport reproduction_error(const Dmp& dmp, const Trajectory& demo) {
   FitReport report;
   const Eigen::MatrixXd error = y - demo.y;
   report.range = demo.y.colwise().maxCoeff() - demo.y.colwise().minCoeff();
-  report.rms = (error.array().square().colwise().sum() / static_cast<double>(demo.samples())).sqrt().transpose();
+  report.rms = (error.array().square().colwise().sum() / static_cast<double>(demo.samples()))
+                   .sqrt()
+                   .transpose();
   report.max_abs = error.array().abs().colwise().maxCoeff().transpose();
   return report;
 }

@@ -23,7 +23,8 @@ Integrator::StepMap Integrator::step_map(double alpha_z, double beta_z, double h
   m(3, 4) = 1;
   m(4, 5) = 1;
   const Eigen::Matrix<double, 6, 6> e = m.exp();
-  const auto e0 = e.block<2, 1>(0, 2), e1 = e.block<2, 1>(0, 3), e2 = e.block<2, 1>(0, 4), e3 = e.block<2, 1>(0, 5);
+  const auto e0 = e.block<2, 1>(0, 2), e1 = e.block<2, 1>(0, 3), e2 = e.block<2, 1>(0, 4),
+             e3 = e.block<2, 1>(0, 5);
   // Hermite cubic on [0, 1] from u0, h u0', u1, h u1' expressed through q0..q3.
   StepMap map;
   map.h = h;
@@ -38,7 +39,8 @@ Integrator::StepMap Integrator::step_map(double alpha_z, double beta_z, double h
 void Integrator::prepare(const Dmp& dmp) {
   const int n = dmp.basis_size();
   const DmpConstants& c = dmp.constants;
-  if (n != basis_size_ || c.alpha_x != constants_.alpha_x || c.width_scale != constants_.width_scale) {
+  if (n != basis_size_ || c.alpha_x != constants_.alpha_x ||
+      c.width_scale != constants_.width_scale) {
     basis_ = Basis(n, c);
     basis_size_ = n;
   }
@@ -57,18 +59,21 @@ void Integrator::forcing_on_grid(const Dmp& dmp) {
   const double ax = dmp.constants.alpha_x;
   const Eigen::Index points = s_.size();
   const double s_last = s_[points - 1];
-  const Eigen::Index cells = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::ceil(s_last / max_phase_step(dmp.basis_size()) - 1e-9)));
+  const Eigen::Index cells = std::max<Eigen::Index>(
+      1, static_cast<Eigen::Index>(std::ceil(s_last / max_phase_step(dmp.basis_size()) - 1e-9)));
   const double cell = s_last / static_cast<double>(cells);
   grid_.resize(cells + 1);
-  for (Eigen::Index i = 0; i <= cells; ++i) grid_[i] = i == cells ? s_last : static_cast<double>(i) * cell;
+  for (Eigen::Index i = 0; i <= cells; ++i)
+    grid_[i] = i == cells ? s_last : static_cast<double>(i) * cell;
   x_ = (-ax * grid_.array()).exp();  // eq. (3) solved
   basis_.normalised(x_, phi_, dphi_, sum_, dsum_);
   grid_f_.noalias() = phi_ * dmp.w;    // sum_k w_k phi_k
   grid_df_.noalias() = dphi_ * dmp.w;  // sum_k w_k dphi_k/dx
   for (Eigen::Index d = 0; d < grid_f_.cols(); ++d) {
     // df/ds = (sum w phi + x sum w dphi/dx) dx/ds with dx/ds = -alpha_x x; f = x sum w phi (eq. 4).
-    grid_df_.col(d).array() =
-        amplitude_[d] * (grid_f_.col(d).array() + x_.array() * grid_df_.col(d).array()) * (-ax * x_.array());
+    grid_df_.col(d).array() = amplitude_[d] *
+                              (grid_f_.col(d).array() + x_.array() * grid_df_.col(d).array()) *
+                              (-ax * x_.array());
     grid_f_.col(d).array() *= amplitude_[d] * x_.array();
   }
   // ... then carried to the integration points by the cubic Hermite interpolant of each cell:
@@ -82,13 +87,13 @@ void Integrator::forcing_on_grid(const Dmp& dmp) {
   }
   const auto u = hermite_.col(0).array();
   const Eigen::ArrayXd u2 = u * u, u3 = u2 * u;
-  hermite_.col(1) = 2 * u3 - 3 * u2 + 1;           // value weights: f_i
-  hermite_.col(2) = (u3 - 2 * u2 + u) * cell;      //   df_i
-  hermite_.col(3) = 3 * u2 - 2 * u3;               //   f_{i+1}
-  hermite_.col(4) = (u3 - u2) * cell;              //   df_{i+1}
-  hermite_.col(5) = (6 * u2 - 6 * u) / cell;       // slope weights: f_i (and minus this for f_{i+1})
-  hermite_.col(6) = 3 * u2 - 4 * u + 1;            //   df_i
-  hermite_.col(7) = 3 * u2 - 2 * u;                //   df_{i+1}
+  hermite_.col(1) = 2 * u3 - 3 * u2 + 1;       // value weights: f_i
+  hermite_.col(2) = (u3 - 2 * u2 + u) * cell;  //   df_i
+  hermite_.col(3) = 3 * u2 - 2 * u3;           //   f_{i+1}
+  hermite_.col(4) = (u3 - u2) * cell;          //   df_{i+1}
+  hermite_.col(5) = (6 * u2 - 6 * u) / cell;   // slope weights: f_i (and minus this for f_{i+1})
+  hermite_.col(6) = 3 * u2 - 4 * u + 1;        //   df_i
+  hermite_.col(7) = 3 * u2 - 2 * u;            //   df_{i+1}
   const auto d = grid_f_.cols();
   f_.resize(points, d);
   df_.resize(points, d);
@@ -100,7 +105,8 @@ void Integrator::forcing_on_grid(const Dmp& dmp) {
     for (Eigen::Index p = 0; p < points; ++p) {
       const Eigen::Index c = cell_of_[static_cast<std::size_t>(p)];
       const double f0 = gf[c], f1 = gf[c + 1], d0 = gd[c], d1 = gd[c + 1];
-      out_f[p] = hermite_(p, 1) * f0 + hermite_(p, 2) * d0 + hermite_(p, 3) * f1 + hermite_(p, 4) * d1;
+      out_f[p] =
+          hermite_(p, 1) * f0 + hermite_(p, 2) * d0 + hermite_(p, 3) * f1 + hermite_(p, 4) * d1;
       out_d[p] = hermite_(p, 5) * (f0 - f1) + hermite_(p, 6) * d0 + hermite_(p, 7) * d1;
     }
   }
@@ -111,27 +117,29 @@ void Integrator::roll_out(const Dmp& dmp, const RollOutOptions& options, Traject
   const double duration = options.duration < 0 ? dmp.tau : options.duration;
   const double steps_real = std::floor(duration / options.dt + 1e-9);
   if (!(steps_real <= 1e8))
-    throw_data("", "a duration of " + format_number(duration) + " s at dt = " + format_number(options.dt) +
-                       " s would give more than 1e8 samples");
+    throw_data("", "a duration of " + format_number(duration) + " s at dt = " +
+                       format_number(options.dt) + " s would give more than 1e8 samples");
   const auto steps = static_cast<Eigen::Index>(steps_real);
   out.t.resize(steps + 1);
   for (Eigen::Index j = 0; j <= steps; ++j) out.t[j] = static_cast<double>(j) * options.dt;
   if (!options.velocities) out.yd.resize(0, 0);
   if (!options.accelerations) out.ydd.resize(0, 0);
-  integrate(dmp, out.t, out.y, options.velocities ? &out.yd : nullptr, options.accelerations ? &out.ydd : nullptr);
+  integrate(dmp, out.t, out.y, options.velocities ? &out.yd : nullptr,
+            options.accelerations ? &out.ydd : nullptr);
   if (!out.y.allFinite() || !out.yd.allFinite() || !out.ydd.allFinite())
     throw_data("", "the integration overflowed (parameters too large to give finite positions)");
   out.dofs = dmp.dofs;
   out.metadata.clear();
-  for (const auto& [name, value] : dmp.parameters) out.metadata.emplace_back(name, format_number(value));
+  for (const auto& [name, value] : dmp.parameters)
+    out.metadata.emplace_back(name, format_number(value));
 }
 
 void Integrator::positions_at(const Dmp& dmp, const Eigen::VectorXd& t, Eigen::MatrixXd& y) {
   integrate(dmp, t, y, nullptr, nullptr);
 }
 
-void Integrator::integrate(const Dmp& dmp, const Eigen::VectorXd& t, Eigen::MatrixXd& y, Eigen::MatrixXd* yd,
-                           Eigen::MatrixXd* ydd) {
+void Integrator::integrate(const Dmp& dmp, const Eigen::VectorXd& t, Eigen::MatrixXd& y,
+                           Eigen::MatrixXd* yd, Eigen::MatrixXd* ydd) {
   prepare(dmp);
   const double tau = dmp.tau;
   const double az = dmp.constants.alpha_z, bz = dmp.constants.beta_z;
@@ -186,13 +194,15 @@ void Integrator::integrate(const Dmp& dmp, const Eigen::VectorXd& t, Eigen::Matr
     const int m = substeps_[static_cast<std::size_t>(j - 1)];
     const double h = m == 1 ? s_[p + 1] - s_[p] : (s_[p + m] - s_[p]) / m;
     if (!(std::abs(h - map_.h) <= 1e-9 * h)) map_ = step_map(az, bz, h);
-    const double p00 = map_.phi(0, 0), p01 = map_.phi(0, 1), p10 = map_.phi(1, 0), p11 = map_.phi(1, 1);
+    const double p00 = map_.phi(0, 0), p01 = map_.phi(0, 1), p10 = map_.phi(1, 0),
+                 p11 = map_.phi(1, 1);
     const Eigen::Matrix<double, 2, 4>& gm = map_.gamma;
     for (int i = 0; i < m; ++i, ++p) {
       for (Eigen::Index k = 0; k < d; ++k) {
         const double constant = az * bz * dmp.g[k];
         const Eigen::Index at = k * points + p;
-        const double a = constant + f[at], b = h * df[at], c = constant + f[at + 1], e = h * df[at + 1];
+        const double a = constant + f[at], b = h * df[at], c = constant + f[at + 1],
+                     e = h * df[at + 1];
         const double yk = yy[k], zk = zz[k];
         yy[k] = p00 * yk + p01 * zk + (gm(0, 0) * a + gm(0, 1) * b + gm(0, 2) * c + gm(0, 3) * e);
         zz[k] = p10 * yk + p11 * zk + (gm(1, 0) * a + gm(1, 1) * b + gm(1, 2) * c + gm(1, 3) * e);

@@ -11,20 +11,25 @@ namespace {
 std::string learned_groups() { return parameter("learn", "the learned groups"); }
 }  // namespace
 
-ThetaLayout::ThetaLayout(const Dmp& start, const std::vector<std::string>& groups) : groups_(groups) {
+ThetaLayout::ThetaLayout(const Dmp& start, const std::vector<std::string>& groups)
+    : groups_(groups) {
   start.check("the start");
   std::vector<double> scales;
   for (std::size_t k = 0; k < groups.size(); ++k) {
     const std::string& group = groups[k];
     const int gi = static_cast<int>(k);
-    if (std::count(groups.begin(), groups.end(), group) > 1) throw_usage(learned_groups() + " names '" + group + "' twice");
+    if (std::count(groups.begin(), groups.end(), group) > 1)
+      throw_usage(learned_groups() + " names '" + group + "' twice");
     if (group == "w") {
       for (int d = 0; d < start.dof_count(); ++d) {
-        const double rms = start.basis_size() > 0 ? start.w.col(d).norm() / std::sqrt(start.basis_size()) : 0;
+        const double rms =
+            start.basis_size() > 0 ? start.w.col(d).norm() / std::sqrt(start.basis_size()) : 0;
         for (int b = 0; b < start.basis_size(); ++b) {
           entries_.push_back({Kind::weight, d, b, gi});
           std::string name = "w";
-          name.append(std::to_string(b + 1)).append(".").append(start.dofs[static_cast<std::size_t>(d)]);
+          name.append(std::to_string(b + 1))
+              .append(".")
+              .append(start.dofs[static_cast<std::size_t>(d)]);
           names_.push_back(std::move(name));
           scales.push_back(rms > 0 ? rms : 1);
         }
@@ -47,7 +52,8 @@ ThetaLayout::ThetaLayout(const Dmp& start, const std::vector<std::string>& group
       if (at < 0) {
         std::string have = "w,g,tau";
         for (const auto& [name, value] : start.parameters) have.append(",").append(name);
-        throw_usage(learned_groups() + ": the start has no parameter group '" + group + "' (it has " + have + ")");
+        throw_usage(learned_groups() + ": the start has no parameter group '" + group +
+                    "' (it has " + have + ")");
       }
       const double v = std::abs(start.parameters[static_cast<std::size_t>(at)].second);
       entries_.push_back({Kind::parameter, 0, at, gi});
@@ -56,7 +62,8 @@ ThetaLayout::ThetaLayout(const Dmp& start, const std::vector<std::string>& group
     }
   }
   if (entries_.empty()) throw_usage(learned_groups() + " names no parameters");
-  scale_ = Eigen::Map<const Eigen::VectorXd>(scales.data(), static_cast<Eigen::Index>(scales.size()));
+  scale_ =
+      Eigen::Map<const Eigen::VectorXd>(scales.data(), static_cast<Eigen::Index>(scales.size()));
   min_tau_ = 1e-3 * start.tau;
 }
 

@@ -41,18 +41,21 @@ DatabaseIndex parse_index(const Table& table, const std::string& where) {
   if (!query || query->empty()) throw_data(where, "the index has no query=<names> metadata");
   index.query_names = split(*query);
   for (const auto& name : index.query_names)
-    if (!valid_name(name)) throw_data(where, "query name '" + name + "' is not a valid column name");
+    if (!valid_name(name))
+      throw_data(where, "query name '" + name + "' is not a valid column name");
   if (auto dofs = table.meta("dofs")) index.dofs = split(*dofs);
   for (const char* key : {"revision", "next_id"})
     if (auto v = table.meta_number(key)) {
-      if (!(*v >= 0 && *v <= 1e15 && *v == std::floor(*v))) throw_data(where, std::string(key) + " must be a whole number");
+      if (!(*v >= 0 && *v <= 1e15 && *v == std::floor(*v)))
+        throw_data(where, std::string(key) + " must be a whole number");
       (key[0] == 'r' ? index.revision : index.next_id) = static_cast<long>(*v);
     }
   std::vector<std::string> expected{"id"};
   expected.insert(expected.end(), index.query_names.begin(), index.query_names.end());
   if (table.columns != expected)
-    throw_data(where, "the index's columns must be " + join(expected) + " (the query metadata says " +
-                          std::string(*query) + "), not " + join(table.columns));
+    throw_data(where, "the index's columns must be " + join(expected) +
+                          " (the query metadata says " + std::string(*query) + "), not " +
+                          join(table.columns));
   const Eigen::Index m = table.rows();
   // An index without rows has a data matrix without storage (null pointer):
   // rightCols() on it offsets the null pointer (UB, found by fuzz_db_index).
@@ -64,9 +67,11 @@ DatabaseIndex parse_index(const Table& table, const std::string& where) {
   for (Eigen::Index r = 0; r < m; ++r) {
     const double id = table.data(r, 0);
     if (!(id >= 1 && id <= 1e15 && id == std::floor(id)))
-      throw_data(where, "row " + std::to_string(r + 1) + ": the id " + format_number(id) + " is not a whole number from 1");
+      throw_data(where, "row " + std::to_string(r + 1) + ": the id " + format_number(id) +
+                            " is not a whole number from 1");
     const auto value = static_cast<long>(id);
-    if (!seen.insert(value).second) throw_data(where, "row " + std::to_string(r + 1) + ": duplicate id " + std::to_string(value));
+    if (!seen.insert(value).second)
+      throw_data(where, "row " + std::to_string(r + 1) + ": duplicate id " + std::to_string(value));
     index.ids.push_back(value);
     index.next_id = std::max(index.next_id, value + 1);
   }
@@ -91,14 +96,17 @@ void remove_stale_temporaries(const std::string& dir) {
   for (const fs::path& d : {fs::path(dir), fs::path(dir) / "examples"})
     for (const auto& entry : fs::directory_iterator(d, ec)) {
       const std::string name = entry.path().filename().string();
-      if (name.starts_with(".") && name.find(".tmp.") != std::string::npos) fs::remove(entry.path(), ec);
+      if (name.starts_with(".") && name.find(".tmp.") != std::string::npos)
+        fs::remove(entry.path(), ec);
     }
 }
 
 void require_database(const std::string& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw_data(dir, "no such database directory (dmp-db init creates one)");
-  if (!fs::exists(index_path(dir), ec)) throw_data(dir, "not a database: no index.csv (dmp-db init creates one)");
+  if (!fs::is_directory(dir, ec))
+    throw_data(dir, "no such database directory (dmp-db init creates one)");
+  if (!fs::exists(index_path(dir), ec))
+    throw_data(dir, "not a database: no index.csv (dmp-db init creates one)");
 }
 
 }  // namespace
@@ -112,7 +120,8 @@ Table DatabaseIndex::to_table() const {
   table.set_meta("next_id", std::to_string(next_id));
   table.columns = {"id"};
   table.columns.insert(table.columns.end(), query_names.begin(), query_names.end());
-  table.data.resize(static_cast<Eigen::Index>(ids.size()), static_cast<Eigen::Index>(query_names.size()) + 1);
+  table.data.resize(static_cast<Eigen::Index>(ids.size()),
+                    static_cast<Eigen::Index>(query_names.size()) + 1);
   for (std::size_t r = 0; r < ids.size(); ++r) {
     const auto row = static_cast<Eigen::Index>(r);
     table.data(row, 0) = static_cast<double>(ids[r]);
@@ -125,10 +134,12 @@ void Database::require(const std::string& dir) { require_database(dir); }
 
 DatabaseLock::DatabaseLock(const std::string& dir, bool exclusive) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw_data(dir, "no such database directory (dmp-db init creates one)");
+  if (!fs::is_directory(dir, ec))
+    throw_data(dir, "no such database directory (dmp-db init creates one)");
   const std::string path = dir + "/.lock";
   fd_ = ::open(path.c_str(), (exclusive ? O_RDWR | O_CREAT : O_RDONLY) | O_CLOEXEC, 0666);
-  if (fd_ < 0 && !exclusive && errno == ENOENT) return;  // a read-only copy without a lock file: nothing to wait for
+  if (fd_ < 0 && !exclusive && errno == ENOENT)
+    return;  // a read-only copy without a lock file: nothing to wait for
   if (fd_ < 0) throw_data(path, std::string("cannot open the lock file: ") + std::strerror(errno));
   while (::flock(fd_, exclusive ? LOCK_EX : LOCK_SH) != 0)
     if (errno != EINTR) throw_data(path, std::string("cannot lock: ") + std::strerror(errno));
@@ -142,7 +153,8 @@ void Database::init(const std::string& dir, const std::vector<std::string>& quer
   if (query_names.empty()) throw_usage("a database needs at least one query parameter name");
   std::set<std::string> unique;
   for (const auto& name : query_names) {
-    if (!valid_name(name) || name == "id") throw_usage("'" + name + "' cannot name a query parameter");
+    if (!valid_name(name) || name == "id")
+      throw_usage("'" + name + "' cannot name a query parameter");
     if (!unique.insert(name).second) throw_usage("query parameter '" + name + "' is named twice");
   }
   std::error_code ec;
@@ -188,8 +200,8 @@ long Database::add(const std::string& dir, const Eigen::VectorXd& query, const T
   DatabaseLock lock(dir, true);
   DatabaseIndex index = read_index_unlocked(dir);
   if (query.size() != static_cast<Eigen::Index>(index.query_names.size()))
-    throw_usage("the query has " + std::to_string(query.size()) + " values; the database's queries are " +
-                join(index.query_names));
+    throw_usage("the query has " + std::to_string(query.size()) +
+                " values; the database's queries are " + join(index.query_names));
   if (!index.dofs.empty() && index.dofs != trajectory.dofs)
     throw_data(table.origin, "the trajectory's degrees of freedom " + join(trajectory.dofs) +
                                  " differ from the database's " + join(index.dofs));
@@ -200,7 +212,8 @@ long Database::add(const std::string& dir, const Eigen::VectorXd& query, const T
   write_table(example, table);
   example.commit();
   index.ids.push_back(id);
-  index.queries.conservativeResize(index.queries.rows() + 1, static_cast<Eigen::Index>(index.query_names.size()));
+  index.queries.conservativeResize(index.queries.rows() + 1,
+                                   static_cast<Eigen::Index>(index.query_names.size()));
   index.queries.bottomRows(1) = query.transpose();
   if (index.dofs.empty()) index.dofs = trajectory.dofs;
   index.next_id = id + 1;
@@ -256,7 +269,8 @@ std::vector<std::string> Database::check(const std::string& dir) {
   } catch (const Error& e) {
     return {e.what()};
   }
-  if (!fs::is_directory(fs::path(dir) / "examples", ec)) return {dir + "/examples: missing directory"};
+  if (!fs::is_directory(fs::path(dir) / "examples", ec))
+    return {dir + "/examples: missing directory"};
   std::vector<std::string> dofs = index.dofs;
   long first_id = 0;
   for (long id : index.ids) {
@@ -271,8 +285,9 @@ std::vector<std::string> Database::check(const std::string& dir) {
         dofs = t.dofs;
         first_id = id;
       } else if (t.dofs != dofs) {
-        problems.push_back(path + ": degrees of freedom " + join(t.dofs) + " differ from " + join(dofs) +
-                           (first_id ? " (example " + std::to_string(first_id) + ")" : " (the index's dofs)"));
+        problems.push_back(
+            path + ": degrees of freedom " + join(t.dofs) + " differ from " + join(dofs) +
+            (first_id ? " (example " + std::to_string(first_id) + ")" : " (the index's dofs)"));
       }
     } catch (const Error& e) {
       problems.push_back(std::string(e.what()) + " (example " + std::to_string(id) + ")");

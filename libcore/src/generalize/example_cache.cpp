@@ -23,13 +23,14 @@ std::uint64_t fnv1a(const std::string& text) {
 }
 
 std::string options_key(const FitOptions& o) {
-  const std::string canonical = "basis=" + std::to_string(o.basis) + ";alpha_z=" + format_number(o.constants.alpha_z) +
-                                ";beta_z=" + format_number(o.constants.beta_z) +
-                                ";alpha_x=" + format_number(o.constants.alpha_x) +
-                                ";width_scale=" + format_number(o.constants.width_scale) +
-                                ";forcing_scale=" + to_string(o.constants.forcing_scale) +
-                                ";rest_tail=" + format_number(o.rest_tail) +
-                                ";window=" + std::to_string(o.differentiator.half_window) + ";summary=1";
+  const std::string canonical =
+      "basis=" + std::to_string(o.basis) + ";alpha_z=" + format_number(o.constants.alpha_z) +
+      ";beta_z=" + format_number(o.constants.beta_z) +
+      ";alpha_x=" + format_number(o.constants.alpha_x) +
+      ";width_scale=" + format_number(o.constants.width_scale) +
+      ";forcing_scale=" + to_string(o.constants.forcing_scale) +
+      ";rest_tail=" + format_number(o.rest_tail) +
+      ";window=" + std::to_string(o.differentiator.half_window) + ";summary=1";
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(canonical)));
   return hex;
@@ -39,13 +40,15 @@ std::string options_key(const FitOptions& o) {
 std::string stamp(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return {};
-  return std::to_string(st.st_size) + ":" + std::to_string(st.st_mtim.tv_sec) + "." + std::to_string(st.st_mtim.tv_nsec);
+  return std::to_string(st.st_size) + ":" + std::to_string(st.st_mtim.tv_sec) + "." +
+         std::to_string(st.st_mtim.tv_nsec);
 }
 
 // The fitted examples: ids and their files' size and time, hashed.
 std::string ids_text(const std::string& dir, const std::vector<long>& ids) {
   std::string out;
-  for (long id : ids) out += std::to_string(id) + "@" + stamp(Database::example_path(dir, id)) + " ";
+  for (long id : ids)
+    out += std::to_string(id) + "@" + stamp(Database::example_path(dir, id)) + " ";
   return std::to_string(fnv1a(out));
 }
 
@@ -57,16 +60,18 @@ void write_quietly(const std::string& path, const Table& table, TableFormat form
     Output out = Output::open(path);
     write_table(out, table, format);
     out.commit();
-  } catch (const Error&) {
-  }
+  } catch (const Error&) {}
 }
 
 }  // namespace
 
 ExampleCache::ExampleCache(std::string dir, const FitOptions& options, const GpOptions& gp)
-    : dir_(std::move(dir)), cache_(dir_ + "/cache/" + options_key(options)), options_(options),
+    : dir_(std::move(dir)),
+      cache_(dir_ + "/cache/" + options_key(options)),
+      options_(options),
       gp_key_("prior=" + std::to_string(gp.prior) + ";width=" + format_number(gp.prior_width) +
-              ";jitter=" + format_number(gp.jitter) + ";iterations=" + std::to_string(gp.max_iterations)) {}
+              ";jitter=" + format_number(gp.jitter) +
+              ";iterations=" + std::to_string(gp.max_iterations)) {}
 
 ExampleSummary ExampleCache::summary(long id, const Eigen::VectorXd& query) {
   const std::string example = Database::example_path(dir_, id);
@@ -77,11 +82,13 @@ ExampleSummary ExampleCache::summary(long id, const Eigen::VectorXd& query) {
     try {
       Input in = Input::open(path);
       const Table table = read_one_table(in);
-      if (table.meta("source") == current) return summary_from_table(table, std::to_string(id), query);
+      if (table.meta("source") == current)
+        return summary_from_table(table, std::to_string(id), query);
     } catch (const Error&) {  // unreadable: recompute
     }
   }
-  const ExampleSummary s = summarize({std::to_string(id), query, Database::load_example(dir_, id)}, options_);
+  const ExampleSummary s =
+      summarize({std::to_string(id), query, Database::load_example(dir_, id)}, options_);
   if (!current.empty()) {
     Table table = summary_to_table(s);
     table.set_meta("source", current);
@@ -90,14 +97,16 @@ ExampleSummary ExampleCache::summary(long id, const Eigen::VectorXd& query) {
   return s;
 }
 
-std::optional<GpHyperparameterSet> ExampleCache::hyperparameters(long revision, const std::vector<long>& ids) const {
+std::optional<GpHyperparameterSet> ExampleCache::hyperparameters(
+    long revision, const std::vector<long>& ids) const {
   const std::string path = cache_ + "/gp.csv";
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
   try {
     Input in = Input::open(path);
     const Table t = read_one_table(in);
-    if (t.meta("revision") != std::to_string(revision) || t.meta("ids") != ids_text(dir_, ids) || t.meta("gp") != gp_key_)
+    if (t.meta("revision") != std::to_string(revision) || t.meta("ids") != ids_text(dir_, ids) ||
+        t.meta("gp") != gp_key_)
       return std::nullopt;
     const auto names = t.meta("outputs");
     if (!names || t.cols() < 3) return std::nullopt;
@@ -118,7 +127,8 @@ std::optional<GpHyperparameterSet> ExampleCache::hyperparameters(long revision, 
   }
 }
 
-void ExampleCache::store(long revision, const std::vector<long>& ids, const GpHyperparameterSet& set) const {
+void ExampleCache::store(long revision, const std::vector<long>& ids,
+                         const GpHyperparameterSet& set) const {
   if (set.empty()) return;
   Table t;
   t.set_meta("kind", "gp-hyperparameters");
@@ -143,7 +153,10 @@ void ExampleCache::store(long revision, const std::vector<long>& ids, const GpHy
 }
 
 DatabaseModel::DatabaseModel(std::string dir, const GeneralizeOptions& options)
-    : dir_(std::move(dir)), options_(options), index_(Database::read_index(dir_)), cache_(dir_, options.fit, options.gp) {
+    : dir_(std::move(dir)),
+      options_(options),
+      index_(Database::read_index(dir_)),
+      cache_(dir_, options.fit, options.gp) {
   if (index_.ids.empty()) throw_data(dir_, "the database has no examples");
   scale_ = query_scale(index_.queries);
   constexpr std::size_t max_gp_examples = 256;
@@ -169,17 +182,20 @@ std::vector<ExampleSummary> DatabaseModel::summaries_of(const std::vector<int>& 
   for (int k : rows) {
     const long id = index_.ids[static_cast<std::size_t>(k)];
     auto it = summaries_.find(id);
-    if (it == summaries_.end()) it = summaries_.emplace(id, cache_.summary(id, index_.queries.row(k).transpose())).first;
+    if (it == summaries_.end())
+      it = summaries_.emplace(id, cache_.summary(id, index_.queries.row(k).transpose())).first;
     out.push_back(it->second);
   }
   return out;
 }
 
-const Generalizer& DatabaseModel::for_query(const Eigen::VectorXd& q, int neighbours, std::vector<std::string>& warnings) {
+const Generalizer& DatabaseModel::for_query(const Eigen::VectorXd& q, int neighbours,
+                                            std::vector<std::string>& warnings) {
   if (q.size() != index_.queries.cols()) {
     std::string names;
     for (const auto& n : index_.query_names) names += (names.empty() ? "" : ",") + n;
-    throw_usage("the query has " + std::to_string(q.size()) + " values; the database's queries are " + names);
+    throw_usage("the query has " + std::to_string(q.size()) +
+                " values; the database's queries are " + names);
   }
   std::vector<int> chosen = nearest_queries(index_.queries, scale_, q, neighbours);
   std::sort(chosen.begin(), chosen.end());

@@ -1,9 +1,9 @@
 #include "dmptk/generalize/generalize.hpp"
 
 #include "dmptk/core/error.hpp"
-#include "dmptk/generalize/hull.hpp"
 #include "dmptk/core/io.hpp"
 #include "dmptk/core/table.hpp"
+#include "dmptk/generalize/hull.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,12 +22,13 @@ Eigen::VectorXd query_scale(const Eigen::MatrixXd& queries) {
   return scale;
 }
 
-std::vector<int> nearest_queries(const Eigen::MatrixXd& queries, const Eigen::VectorXd& scale, const Eigen::VectorXd& q,
-                                 int k) {
+std::vector<int> nearest_queries(const Eigen::MatrixXd& queries, const Eigen::VectorXd& scale,
+                                 const Eigen::VectorXd& q, int k) {
   const auto m = static_cast<int>(queries.rows());
   std::vector<double> d2(static_cast<std::size_t>(m));
   for (int i = 0; i < m; ++i)
-    d2[static_cast<std::size_t>(i)] = ((queries.row(i).transpose() - q).array() / scale.array()).square().sum();
+    d2[static_cast<std::size_t>(i)] =
+        ((queries.row(i).transpose() - q).array() / scale.array()).square().sum();
   std::vector<int> order(static_cast<std::size_t>(m));
   std::iota(order.begin(), order.end(), 0);
   const auto closer = [&](int a, int b) {
@@ -73,8 +74,10 @@ Table summary_to_table(const ExampleSummary& e) {
   };
   add("tau", e.tau);
   add("sample_dt", e.sample_dt);
-  for (std::size_t d = 0; d < e.dofs.size(); ++d) add("y0." + e.dofs[d], e.y0[static_cast<Eigen::Index>(d)]);
-  for (std::size_t d = 0; d < e.dofs.size(); ++d) add("g." + e.dofs[d], e.g[static_cast<Eigen::Index>(d)]);
+  for (std::size_t d = 0; d < e.dofs.size(); ++d)
+    add("y0." + e.dofs[d], e.y0[static_cast<Eigen::Index>(d)]);
+  for (std::size_t d = 0; d < e.dofs.size(); ++d)
+    add("g." + e.dofs[d], e.g[static_cast<Eigen::Index>(d)]);
   for (const auto& [k, v] : e.parameters) add("p." + k, v);
   const Eigen::Index n = e.equations.normal.rows();
   for (Eigen::Index i = 0; i < n; ++i)
@@ -93,7 +96,8 @@ Table summary_to_table(const ExampleSummary& e) {
   return t;
 }
 
-ExampleSummary summary_from_table(const Table& t, const std::string& id, const Eigen::VectorXd& query) {
+ExampleSummary summary_from_table(const Table& t, const std::string& id,
+                                  const Eigen::VectorXd& query) {
   t.expect_kind("example-summary");
   if (t.rows() != 1) throw_data(t.origin, "an example summary has one row");
   ExampleSummary e;
@@ -104,26 +108,35 @@ ExampleSummary summary_from_table(const Table& t, const std::string& id, const E
   for (Eigen::Index c = 0; c < t.cols(); ++c) {
     const std::string& name = t.columns[static_cast<std::size_t>(c)];
     const double v = t.data(0, c);
-    if (name == "tau") e.tau = v;
-    else if (name == "sample_dt") e.sample_dt = v;
-    else if (name.starts_with("y0.")) { e.dofs.push_back(name.substr(3)); y0.push_back(v); }
-    else if (name.starts_with("g.")) g.push_back(v);
-    else if (name.starts_with("p.")) e.parameters.emplace_back(name.substr(2), v);
+    if (name == "tau")
+      e.tau = v;
+    else if (name == "sample_dt")
+      e.sample_dt = v;
+    else if (name.starts_with("y0.")) {
+      e.dofs.push_back(name.substr(3));
+      y0.push_back(v);
+    } else if (name.starts_with("g."))
+      g.push_back(v);
+    else if (name.starts_with("p."))
+      e.parameters.emplace_back(name.substr(2), v);
     else if (name.starts_with("a") && name.find('_') != std::string::npos) {
       const Eigen::Index i = std::stol(name.substr(1));
       n = std::max(n, i + 1);
     }
   }
-  if (e.dofs.empty() || g.size() != e.dofs.size() || n == 0) throw_data(t.origin, "not an example summary");
+  if (e.dofs.empty() || g.size() != e.dofs.size() || n == 0)
+    throw_data(t.origin, "not an example summary");
   const auto d = static_cast<Eigen::Index>(e.dofs.size());
   e.y0 = Eigen::Map<Eigen::VectorXd>(y0.data(), d);
   e.g = Eigen::Map<Eigen::VectorXd>(g.data(), d);
   e.equations.normal.resize(n, n);
   e.equations.rhs.resize(n, d);
   Eigen::Index c = t.column_index("a0_0");
-  if (c < 0 || t.cols() != c + n * (n + 1) / 2 + n * d) throw_data(t.origin, "the example summary's sizes do not agree");
+  if (c < 0 || t.cols() != c + n * (n + 1) / 2 + n * d)
+    throw_data(t.origin, "the example summary's sizes do not agree");
   for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j <= i; ++j) e.equations.normal(i, j) = e.equations.normal(j, i) = t.data(0, c++);
+    for (Eigen::Index j = 0; j <= i; ++j)
+      e.equations.normal(i, j) = e.equations.normal(j, i) = t.data(0, c++);
   for (Eigen::Index k = 0; k < d; ++k)
     for (Eigen::Index i = 0; i < n; ++i) e.equations.rhs(i, k) = t.data(0, c++);
   return e;
@@ -147,11 +160,13 @@ struct Generalizer::State {
 };
 
 Generalizer::Generalizer(const std::vector<Example>& examples, const GeneralizeOptions& options)
-    : Generalizer([&] {
-        std::vector<ExampleSummary> summaries;
-        for (const Example& e : examples) summaries.push_back(summarize(e, options.fit));
-        return summaries;
-      }(), options) {}
+    : Generalizer(
+          [&] {
+            std::vector<ExampleSummary> summaries;
+            for (const Example& e : examples) summaries.push_back(summarize(e, options.fit));
+            return summaries;
+          }(),
+          options) {}
 
 Generalizer::Generalizer(std::vector<ExampleSummary> examples, const GeneralizeOptions& options,
                          const GpHyperparameterSet* hyperparameters)
@@ -169,9 +184,11 @@ Generalizer::Generalizer(std::vector<ExampleSummary> examples, const GeneralizeO
   for (Eigen::Index k = 0; k < m; ++k) {
     const ExampleSummary& e = s.examples[static_cast<std::size_t>(k)];
     if (e.query.size() != dims)
-      throw_data("example " + e.id, "its query has " + std::to_string(e.query.size()) + " values, the others " +
-                                        std::to_string(dims));
-    if (e.dofs != s.dofs) throw_data("example " + e.id, "its degrees of freedom differ from those of example " + first.id);
+      throw_data("example " + e.id, "its query has " + std::to_string(e.query.size()) +
+                                        " values, the others " + std::to_string(dims));
+    if (e.dofs != s.dofs)
+      throw_data("example " + e.id,
+                 "its degrees of freedom differ from those of example " + first.id);
     if (e.equations.normal.rows() != options.fit.basis)
       throw_data("example " + e.id, "its normal equations are for another basis size");
     s.queries.row(k) = e.query.transpose();
@@ -188,8 +205,8 @@ Generalizer::Generalizer(std::vector<ExampleSummary> examples, const GeneralizeO
     if (given) o.optimise = false;
     GaussianProcess gp(s.queries, y, o, given);
     if (!gp.converged())
-      s.fit_warnings.push_back("the GP hyperparameters of " + what + " did not converge (" + gp.message() +
-                               "); using the best found");
+      s.fit_warnings.push_back("the GP hyperparameters of " + what + " did not converge (" +
+                               gp.message() + "); using the best found");
     s.gps.emplace_back(what, std::move(gp));
   };
   auto column = [&](auto value_of) {
@@ -233,8 +250,8 @@ std::size_t Generalizer::size() const { return s_->examples.size(); }
 Generalized Generalizer::query(const Eigen::VectorXd& q) const {
   const State& s = *s_;
   if (q.size() != s.queries.cols())
-    throw_usage("the query has " + std::to_string(q.size()) + " values; the examples' queries have " +
-                std::to_string(s.queries.cols()));
+    throw_usage("the query has " + std::to_string(q.size()) +
+                " values; the examples' queries have " + std::to_string(s.queries.cols()));
   Generalized out;
   out.warnings = s.fit_warnings;
   const double h = s.options.bandwidth;
@@ -243,9 +260,10 @@ Generalized Generalizer::query(const Eigen::VectorXd& q) const {
   Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n), rhs = Eigen::MatrixXd::Zero(n, dofs);
   double total = 0;
   for (std::size_t k = 0; k < s.examples.size(); ++k) {
-    const double dist = ((s.queries.row(static_cast<Eigen::Index>(k)).transpose() - q).array() / s.scale.array())
-                            .matrix()
-                            .norm();
+    const double dist =
+        ((s.queries.row(static_cast<Eigen::Index>(k)).transpose() - q).array() / s.scale.array())
+            .matrix()
+            .norm();
     const double u = dist / h;
     const double weight = s.options.kernel == Kernel::gaussian ? std::exp(-0.5 * u * u)
                           : u < 1                              ? std::pow(1 - u * u * u, 3)
@@ -256,9 +274,12 @@ Generalized Generalizer::query(const Eigen::VectorXd& q) const {
     total += weight;
   }
   if (!(total > 1e-300))
-    throw_data("", "no example is within the kernel's reach of the query (" + std::string(to_string(s.options.kernel)) +
-                       ", bandwidth " + format_number(h) + "); use a larger " + parameter("bandwidth", "bandwidth") + " or the gaussian kernel");
-  // Scale by the total weight so that the ridge and the conditioning do not depend on the kernel's far tail.
+    throw_data("", "no example is within the kernel's reach of the query (" +
+                       std::string(to_string(s.options.kernel)) + ", bandwidth " +
+                       format_number(h) + "); use a larger " + parameter("bandwidth", "bandwidth") +
+                       " or the gaussian kernel");
+  // Scale by the total weight so that the ridge and the conditioning do not depend on the kernel's
+  // far tail.
   normal /= total;
   rhs /= total;
 
@@ -266,7 +287,8 @@ Generalized Generalizer::query(const Eigen::VectorXd& q) const {
   dmp.constants = s.options.fit.constants;
   dmp.dofs = s.dofs;
   dmp.tau = s.gp("tau").mean(q);
-  if (!(dmp.tau > 0)) throw_data("", "the generalized duration tau is not positive (" + format_number(dmp.tau) + ")");
+  if (!(dmp.tau > 0))
+    throw_data("", "the generalized duration tau is not positive (" + format_number(dmp.tau) + ")");
   dmp.y0.resize(dofs);
   dmp.g.resize(dofs);
   for (Eigen::Index j = 0; j < dofs; ++j) {
@@ -274,7 +296,9 @@ Generalized Generalizer::query(const Eigen::VectorXd& q) const {
     dmp.g[j] = s.gp("g." + s.dofs[static_cast<std::size_t>(j)]).mean(q);
   }
   dmp.w = solve_ridge(normal, rhs, s.options.fit.ridge);
-  if (!dmp.w.allFinite()) throw_data("", "the generalized weights are not finite; try fewer basis functions or a larger ridge");
+  if (!dmp.w.allFinite())
+    throw_data(
+        "", "the generalized weights are not finite; try fewer basis functions or a larger ridge");
   for (std::size_t k = 1 + 2 * s.dofs.size(); k < s.gps.size(); ++k)
     dmp.parameters.emplace_back(s.gps[k].first, s.gps[k].second.mean(q));
   dmp.extra_metadata.emplace_back("fit", "generalized");
@@ -285,7 +309,8 @@ Generalized Generalizer::query(const Eigen::VectorXd& q) const {
   out.extrapolating = !in_convex_hull(s.queries, q, tolerance);
   if (out.extrapolating) {
     std::string text;
-    for (Eigen::Index i = 0; i < q.size(); ++i) text.append(i ? "," : "").append(format_number(q[i]));
+    for (Eigen::Index i = 0; i < q.size(); ++i)
+      text.append(i ? "," : "").append(format_number(q[i]));
     out.warnings.push_back("the query " + text + " is outside the convex hull of the " +
                            std::to_string(s.examples.size()) + " example queries: extrapolating");
   }

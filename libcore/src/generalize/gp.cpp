@@ -20,7 +20,8 @@ Eigen::MatrixXd kernel_matrix(const Eigen::MatrixXd& x, const GpHyperparameters&
   Eigen::MatrixXd k(m, m);
   for (Eigen::Index a = 0; a < m; ++a)
     for (Eigen::Index b = 0; b <= a; ++b) {
-      const double r2 = ((x.row(a) - x.row(b)).transpose().array() / h.length.array()).square().sum();
+      const double r2 =
+          ((x.row(a) - x.row(b)).transpose().array() / h.length.array()).square().sum();
       k(a, b) = k(b, a) = h.signal_variance * std::exp(-0.5 * r2);
     }
   return k;
@@ -44,15 +45,17 @@ class NegativeLogPosterior final : public ceres::FirstOrderFunction {
   int NumParameters() const override { return static_cast<int>(centre_.size()); }
   bool Evaluate(const double* p, double* cost, double* gradient) const override {
     for (int i = 0; i < NumParameters(); ++i)
-      if (!(std::abs(p[i]) < 25)) return false;  // beyond e^25 of any sensible scale: reject the step
+      if (!(std::abs(p[i]) < 25))
+        return false;  // beyond e^25 of any sensible scale: reject the step
     Eigen::VectorXd g;
-    const double ll =
-        GaussianProcess::log_marginal_likelihood(x_, y_, from_logs(p, x_.cols()), o_.jitter, gradient ? &g : nullptr);
+    const double ll = GaussianProcess::log_marginal_likelihood(x_, y_, from_logs(p, x_.cols()),
+                                                               o_.jitter, gradient ? &g : nullptr);
     if (!std::isfinite(ll)) return false;
     // Per example, so that the first line-search step is of sensible size.
     const double m = static_cast<double>(y_.size());
     *cost = -ll / m;
-    if (gradient) for (int i = 0; i < NumParameters(); ++i) gradient[i] = -g[i] / m;
+    if (gradient)
+      for (int i = 0; i < NumParameters(); ++i) gradient[i] = -g[i] / m;
     if (o_.prior) {
       const double w2 = o_.prior_width * o_.prior_width;
       for (int i = 0; i < NumParameters(); ++i) {
@@ -74,7 +77,8 @@ class NegativeLogPosterior final : public ceres::FirstOrderFunction {
 }  // namespace
 
 double GaussianProcess::log_marginal_likelihood(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                                                const GpHyperparameters& h, double jitter, Eigen::VectorXd* gradient) {
+                                                const GpHyperparameters& h, double jitter,
+                                                Eigen::VectorXd* gradient) {
   const Eigen::Index m = x.rows(), dims = x.cols();
   const Eigen::MatrixXd kf = kernel_matrix(x, h);
   Eigen::MatrixXd k = kf;
@@ -84,10 +88,12 @@ double GaussianProcess::log_marginal_likelihood(const Eigen::MatrixXd& x, const 
   const Eigen::VectorXd alpha = llt.solve(y);
   const Eigen::MatrixXd l = llt.matrixL();
   // Eq. (2.30): -1/2 y^T K^-1 y - 1/2 log|K| - m/2 log 2 pi.
-  const double ll = -0.5 * y.dot(alpha) - l.diagonal().array().log().sum() - 0.5 * static_cast<double>(m) * std::log(2 * M_PI);
+  const double ll = -0.5 * y.dot(alpha) - l.diagonal().array().log().sum() -
+                    0.5 * static_cast<double>(m) * std::log(2 * M_PI);
   if (gradient) {
     // Eq. (5.9): d/dtheta = 1/2 tr((alpha alpha^T - K^-1) dK/dtheta).
-    const Eigen::MatrixXd inner = alpha * alpha.transpose() - llt.solve(Eigen::MatrixXd::Identity(m, m));
+    const Eigen::MatrixXd inner =
+        alpha * alpha.transpose() - llt.solve(Eigen::MatrixXd::Identity(m, m));
     gradient->resize(dims + 2);
     for (Eigen::Index i = 0; i < dims; ++i) {
       Eigen::MatrixXd dk(m, m);
@@ -106,8 +112,8 @@ double GaussianProcess::log_marginal_likelihood(const Eigen::MatrixXd& x, const 
   return ll;
 }
 
-GaussianProcess::GaussianProcess(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const GpOptions& options,
-                                 const GpHyperparameters* start)
+GaussianProcess::GaussianProcess(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                                 const GpOptions& options, const GpHyperparameters* start)
     : x_(x), options_(options) {
   const Eigen::Index m = x.rows(), dims = x.cols();
   if (m < 1 || y.size() != m) throw_data("", "internal: a GP needs one target per example");
@@ -173,7 +179,8 @@ void GaussianProcess::factorise() {
   Eigen::MatrixXd k = kernel_matrix(x_, hyper_);
   k.diagonal().array() += hyper_.noise_variance + options_.jitter * hyper_.signal_variance;
   const Eigen::LLT<Eigen::MatrixXd> llt(k);
-  if (llt.info() != Eigen::Success) throw_data("", "the GP's kernel matrix is not positive definite");
+  if (llt.info() != Eigen::Success)
+    throw_data("", "the GP's kernel matrix is not positive definite");
   chol_ = llt.matrixL();
   alpha_ = llt.solve(y_);
   log_likelihood_ = log_marginal_likelihood(x_, y_, hyper_, options_.jitter, nullptr);

@@ -12,7 +12,8 @@ Eigen::VectorXd nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen:
   const Eigen::Index n = a.cols();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   std::vector<bool> passive(static_cast<std::size_t>(n), false);
-  const double tol = 1e-12 * std::max(1.0, a.cwiseAbs().maxCoeff()) * std::max(1.0, b.cwiseAbs().maxCoeff());
+  const double tol =
+      1e-12 * std::max(1.0, a.cwiseAbs().maxCoeff()) * std::max(1.0, b.cwiseAbs().maxCoeff());
   auto solve_passive = [&](Eigen::VectorXd& z) {
     std::vector<Eigen::Index> p;
     for (Eigen::Index j = 0; j < n; ++j)
@@ -27,7 +28,8 @@ Eigen::VectorXd nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen:
     const Eigen::VectorXd w = a.transpose() * (b - a * x);
     Eigen::Index best = -1;
     for (Eigen::Index j = 0; j < n; ++j)
-      if (!passive[static_cast<std::size_t>(j)] && w[j] > tol && (best < 0 || w[j] > w[best])) best = j;
+      if (!passive[static_cast<std::size_t>(j)] && w[j] > tol && (best < 0 || w[j] > w[best]))
+        best = j;
     if (best < 0) break;
     passive[static_cast<std::size_t>(best)] = true;
     for (int inner = 0; inner < 3 * n + 10; ++inner) {
@@ -43,7 +45,8 @@ Eigen::VectorXd nonnegative_least_squares(const Eigen::MatrixXd& a, const Eigen:
       // Step towards z until a passive variable reaches zero; drop those.
       double alpha = 1;
       for (Eigen::Index j = 0; j < n; ++j)
-        if (passive[static_cast<std::size_t>(j)] && z[j] <= 0) alpha = std::min(alpha, x[j] / (x[j] - z[j]));
+        if (passive[static_cast<std::size_t>(j)] && z[j] <= 0)
+          alpha = std::min(alpha, x[j] / (x[j] - z[j]));
       x += alpha * (z - x);
       for (Eigen::Index j = 0; j < n; ++j)
         if (passive[static_cast<std::size_t>(j)] && x[j] <= tol) {
@@ -83,7 +86,8 @@ Eigen::VectorXd project_to_hull(const Eigen::MatrixXd& points, const Eigen::Vect
 bool in_convex_hull(const Eigen::MatrixXd& points, const Eigen::VectorXd& q, double tolerance) {
   if (points.rows() == 0) return false;
   const Eigen::VectorXd l = hull_weights(points, q);
-  return (points.transpose() * (l / l.sum()) - q).norm() <= tolerance && std::abs(l.sum() - 1) <= 1e-6;
+  return (points.transpose() * (l / l.sum()) - q).norm() <= tolerance &&
+         std::abs(l.sum() - 1) <= 1e-6;
 }
 
 }  // namespace dmptk

@@ -11,9 +11,11 @@
 
 namespace dmptk {
 
-Cmaes::Cmaes(Eigen::VectorXd mean, Eigen::VectorXd scale, double sigma, int population, std::uint64_t seed)
+Cmaes::Cmaes(Eigen::VectorXd mean, Eigen::VectorXd scale, double sigma, int population,
+             std::uint64_t seed)
     : n_(static_cast<int>(mean.size())), scale_(std::move(scale)), sigma_(sigma), rng_(seed) {
-  if (n_ < 1 || scale_.size() != n_ || !(scale_.array() > 0).all()) throw_usage("CMA-ES: bad start or scale");
+  if (n_ < 1 || scale_.size() != n_ || !(scale_.array() > 0).all())
+    throw_usage("CMA-ES: bad start or scale");
   if (!(sigma > 0)) throw_usage("CMA-ES: sigma must be positive");
   const double n = n_;
   lambda_ = population > 0 ? population : 4 + static_cast<int>(std::floor(3 * std::log(n)));
@@ -56,13 +58,16 @@ const Eigen::VectorXd& Cmaes::ask() {
 void Cmaes::tell(double cost) {
   if (!pending_) throw_usage("CMA-ES: tell() without ask()");
   pending_ = false;
-  costs_[static_cast<std::size_t>(asked_)] = std::isfinite(cost) ? cost : std::numeric_limits<double>::max();
+  costs_[static_cast<std::size_t>(asked_)] =
+      std::isfinite(cost) ? cost : std::numeric_limits<double>::max();
   if (++asked_ == lambda_) update();
 }
 
 void Cmaes::update() {
   std::iota(order_.begin(), order_.end(), 0);
-  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return costs_[static_cast<std::size_t>(a)] < costs_[static_cast<std::size_t>(b)]; });
+  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
+    return costs_[static_cast<std::size_t>(a)] < costs_[static_cast<std::size_t>(b)];
+  });
   Eigen::VectorXd y_w = Eigen::VectorXd::Zero(n_), z_w = Eigen::VectorXd::Zero(n_);
   for (int i = 0; i < mu_; ++i) {
     y_w += weights_[i] * y_.col(order_[static_cast<std::size_t>(i)]);
@@ -71,8 +76,10 @@ void Cmaes::update() {
   mean_ += sigma_ * y_w;
   ++generation_;
   // C^{-1/2} y_w = B z_w.
-  p_sigma_ = (1 - c_sigma_) * p_sigma_ + std::sqrt(c_sigma_ * (2 - c_sigma_) * mu_eff_) * (b_ * z_w);
-  const double norm = p_sigma_.norm() / std::sqrt(1 - std::pow(1 - c_sigma_, 2.0 * static_cast<double>(generation_)));
+  p_sigma_ =
+      (1 - c_sigma_) * p_sigma_ + std::sqrt(c_sigma_ * (2 - c_sigma_) * mu_eff_) * (b_ * z_w);
+  const double norm = p_sigma_.norm() /
+                      std::sqrt(1 - std::pow(1 - c_sigma_, 2.0 * static_cast<double>(generation_)));
   const bool h_sigma = norm < (1.4 + 2 / (n_ + 1.0)) * chi_n_;
   p_c_ = (1 - c_c_) * p_c_ + (h_sigma ? std::sqrt(c_c_ * (2 - c_c_) * mu_eff_) : 0.0) * y_w;
   Eigen::MatrixXd rank_mu = Eigen::MatrixXd::Zero(n_, n_);

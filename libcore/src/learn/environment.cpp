@@ -23,7 +23,8 @@ namespace {
 std::string errno_text() { return std::strerror(errno); }
 }  // namespace
 
-Environment::Environment(std::string command, double timeout) : command_(std::move(command)), timeout_(timeout) {
+Environment::Environment(std::string command, double timeout)
+    : command_(std::move(command)), timeout_(timeout) {
   if (command_.empty()) throw_usage("the environment command is empty");
   if (!(timeout > 0)) throw_usage("the environment timeout must be positive");
   // Standard input through a socket, so that writing to an environment that
@@ -80,7 +81,8 @@ void Environment::fail(const std::string& what, const std::string& note) {
   std::string shown = what;  // its answer may hold control bytes, even NUL
   for (char& c : shown)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  throw_data("environment '" + command_ + "'", shown + note + " (roll-out " + std::to_string(number_) + ")");
+  throw_data("environment '" + command_ + "'",
+             shown + note + " (roll-out " + std::to_string(number_) + ")");
 }
 
 std::string Environment::next_line() {
@@ -95,11 +97,14 @@ std::string Environment::next_line() {
       buffer_.erase(0, newline + 1);
       return line;
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) fail("no answer within " + format_number(timeout_) + " s",
-                              " (" + parameter("env-timeout", "the environment's timeout") + ")");
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0)
+      fail("no answer within " + format_number(timeout_) + " s",
+           " (" + parameter("env-timeout", "the environment's timeout") + ")");
     pollfd p{from_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30)));
+    const int ready =
+        ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30)));
     if (ready < 0 && errno == EINTR) continue;
     if (ready < 0) fail("cannot wait for its answer: " + errno_text());
     if (ready == 0) continue;
@@ -121,8 +126,10 @@ std::string Environment::ended(const std::string& otherwise) {
       ::kill(-pid_, SIGKILL);
       pid_ = -1;
       std::string how = otherwise;
-      if (WIFEXITED(status)) how = "it exited with status " + std::to_string(WEXITSTATUS(status));
-      else if (WIFSIGNALED(status)) how = "it was killed by signal " + std::to_string(WTERMSIG(status));
+      if (WIFEXITED(status))
+        how = "it exited with status " + std::to_string(WEXITSTATUS(status));
+      else if (WIFSIGNALED(status))
+        how = "it was killed by signal " + std::to_string(WTERMSIG(status));
       return how + " after " + std::to_string(count_) + " roll-outs";
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -144,8 +151,7 @@ Eigen::VectorXd Environment::roll_out(const Table& trajectory, long number) {
     sent += static_cast<std::size_t>(n);
   }
   try {
-    while (!parser_.line(next_line())) {
-    }
+    while (!parser_.line(next_line())) {}
   } catch (const Error& e) {
     if (!e.where().empty()) throw;  // from fail(): already complete
     fail(e.message());
@@ -156,19 +162,23 @@ Eigen::VectorXd Environment::roll_out(const Table& trajectory, long number) {
 
 bool OutcomeParser::line(std::string_view line) {
   const auto quote = [&] { return std::string(line.substr(0, 80)); };
-  if (line.empty() || (columns_.empty() && line[0] == '#')) return false;  // blank lines, and the header's comments
+  if (line.empty() || (columns_.empty() && line[0] == '#'))
+    return false;  // blank lines, and the header's comments
   if (columns_.empty()) {
     std::vector<std::string> names;
     for (std::size_t start = 0;;) {
       const std::size_t comma = line.find(',', start);
-      names.emplace_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      names.emplace_back(line.substr(
+          start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
     for (std::size_t i = 0; i < names.size(); ++i) {
-      if (!valid_name(names[i])) throw Error("", "its first line is not an outcome table's header: '" + quote() + "'");
+      if (!valid_name(names[i]))
+        throw Error("", "its first line is not an outcome table's header: '" + quote() + "'");
       for (std::size_t j = 0; j < i; ++j)
-        if (names[j] == names[i]) throw Error("", "its header names column '" + names[i] + "' twice");
+        if (names[j] == names[i])
+          throw Error("", "its header names column '" + names[i] + "' twice");
     }
     columns_ = std::move(names);
     row_.resize(static_cast<Eigen::Index>(columns_.size()));
@@ -178,11 +188,14 @@ bool OutcomeParser::line(std::string_view line) {
   for (Eigen::Index i = 0; i < row_.size(); ++i) {
     const std::size_t comma = line.find(',', start);
     if ((comma == std::string_view::npos) != (i + 1 == row_.size()))
-      throw Error("", "its answer '" + quote() + "' does not have the " + std::to_string(row_.size()) + " values of its header");
-    const std::string_view field = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+      throw Error("", "its answer '" + quote() + "' does not have the " +
+                          std::to_string(row_.size()) + " values of its header");
+    const std::string_view field = line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     double v;
     if (!read_number(field.data(), field.data() + field.size(), v))
-      throw Error("", "its answer '" + quote() + "' is not an outcome row (column " + columns_[static_cast<std::size_t>(i)] + ")");
+      throw Error("", "its answer '" + quote() + "' is not an outcome row (column " +
+                          columns_[static_cast<std::size_t>(i)] + ")");
     row_[i] = v;
     start = comma + 1;
   }
@@ -195,15 +208,17 @@ Eigen::VectorXd EnvironmentEvaluation::evaluate(const Movement& movement) {
   const Table table = movement.trajectory();
   for (int attempt = 0;; ++attempt) {
     try {
-      if (!environment_) environment_ = std::make_unique<Environment>(options_.command, options_.timeout);
+      if (!environment_)
+        environment_ = std::make_unique<Environment>(options_.command, options_.timeout);
       return environment_->roll_out(table, movement.number);
     } catch (const Error& e) {
       environment_.reset();  // stopped already; a new one for the next attempt
       if (attempt >= options_.restarts || e.kind() != ErrorKind::data) throw;
       if (options_.warn)
-        options_.warn(compose(e.where(), e.message()) + "; roll-out " + std::to_string(movement.number) +
-                      " of the run: starting it again (restart " + std::to_string(attempt + 1) + " of " +
-                      std::to_string(options_.restarts) + ")");
+        options_.warn(compose(e.where(), e.message()) + "; roll-out " +
+                      std::to_string(movement.number) + " of the run: starting it again (restart " +
+                      std::to_string(attempt + 1) + " of " + std::to_string(options_.restarts) +
+                      ")");
     }
   }
 }

@@ -13,18 +13,25 @@ void check_columns(const std::vector<std::string>& columns) {
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (!valid_name(columns[i])) throw_usage("'" + columns[i] + "' is not a column name");
     for (std::size_t j = 0; j < i; ++j)
-      if (columns[j] == columns[i]) throw_usage("the outcome names column '" + columns[i] + "' twice");
+      if (columns[j] == columns[i])
+        throw_usage("the outcome names column '" + columns[i] + "' twice");
   }
 }
 }  // namespace
 
-FunctionEvaluation::FunctionEvaluation(std::vector<std::string> columns, OfParameters of_parameters, std::string name)
-    : columns_(std::move(columns)), of_parameters_(std::move(of_parameters)), name_(std::move(name)) {
+FunctionEvaluation::FunctionEvaluation(std::vector<std::string> columns, OfParameters of_parameters,
+                                       std::string name)
+    : columns_(std::move(columns)),
+      of_parameters_(std::move(of_parameters)),
+      name_(std::move(name)) {
   check_columns(columns_);
 }
 
-FunctionEvaluation::FunctionEvaluation(std::vector<std::string> columns, OfTrajectory of_trajectory, std::string name)
-    : columns_(std::move(columns)), of_trajectory_(std::move(of_trajectory)), name_(std::move(name)) {
+FunctionEvaluation::FunctionEvaluation(std::vector<std::string> columns, OfTrajectory of_trajectory,
+                                       std::string name)
+    : columns_(std::move(columns)),
+      of_trajectory_(std::move(of_trajectory)),
+      name_(std::move(name)) {
   check_columns(columns_);
 }
 

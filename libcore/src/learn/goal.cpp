@@ -15,11 +15,14 @@ Goal::Tolerance Goal::tolerance_group(const std::vector<std::string>& names, dou
     int at = -1;
     for (std::size_t c = 0; c < target.columns.size(); ++c)
       if (target.columns[c] == name) at = static_cast<int>(c);
-    if (at < 0) throw_usage(what + ": '" + name + "' is not a column of " + parameter("target", "the target"));
+    if (at < 0)
+      throw_usage(what + ": '" + name + "' is not a column of " +
+                  parameter("target", "the target"));
     group.columns.push_back(at);
     joined += (joined.empty() ? "" : "+") + name;
   }
-  if (!(tolerance > 0)) throw_usage(what + ": the tolerance of '" + joined + "' must be a positive number");
+  if (!(tolerance > 0))
+    throw_usage(what + ": the tolerance of '" + joined + "' must be a positive number");
   group.tolerance = tolerance;
   return group;
 }
@@ -30,8 +33,8 @@ void Goal::bind(const std::vector<std::string>& columns) {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == success_) column_ = static_cast<int>(i);
   if (column_ < 0)
-    throw_usage(parameter("success", "the success column") + ": the environment's outcome has no column '" +
-                success_ + "'");
+    throw_usage(parameter("success", "the success column") +
+                ": the environment's outcome has no column '" + success_ + "'");
 }
 
 bool Goal::reached(const Target& target, double error, const Eigen::VectorXd& outcome,
@@ -40,7 +43,8 @@ bool Goal::reached(const Target& target, double error, const Eigen::VectorXd& ou
   if (tolerances_.empty()) return error <= precision_;
   for (const Tolerance& group : tolerances_) {
     double sum = 0;
-    for (int c : group.columns) sum += (targeted[c] - target.values[c]) * (targeted[c] - target.values[c]);
+    for (int c : group.columns)
+      sum += (targeted[c] - target.values[c]) * (targeted[c] - target.values[c]);
     if (!(std::sqrt(sum) <= group.tolerance)) return false;
   }
   return true;

@@ -1,8 +1,8 @@
 #include "dmptk/learn/manifold.hpp"
 
 #include "dmptk/core/error.hpp"
-#include "dmptk/generalize/hull.hpp"
 #include "dmptk/core/io.hpp"
+#include "dmptk/generalize/hull.hpp"
 
 #include <Eigen/QR>
 
@@ -12,12 +12,15 @@
 namespace dmptk {
 
 const char* to_string(ManifoldMethod method) {
-  return method == ManifoldMethod::fd ? "fd" : method == ManifoldMethod::const_rate ? "const" : "secant";
+  return method == ManifoldMethod::fd           ? "fd"
+         : method == ManifoldMethod::const_rate ? "const"
+                                                : "secant";
 }
 
 ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::MatrixXd& domain,
-                                 const std::vector<std::string>& names, const Eigen::VectorXd& initial,
-                                 Search& search, const ManifoldOptions& o) {
+                                 const std::vector<std::string>& names,
+                                 const Eigen::VectorXd& initial, Search& search,
+                                 const ManifoldOptions& o) {
   const Eigen::Index dims = initial.size();
   const Target& target = search.target();
   // Query and target in the same space: each query name is a target column.
@@ -25,15 +28,19 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
   bool same_space = static_cast<Eigen::Index>(target.columns.size()) == dims;
   for (Eigen::Index i = 0; i < dims && same_space; ++i) {
     for (std::size_t c = 0; c < target.columns.size(); ++c)
-      if (target.columns[c] == names[static_cast<std::size_t>(i)]) column_of[static_cast<std::size_t>(i)] = static_cast<int>(c);
+      if (target.columns[c] == names[static_cast<std::size_t>(i)])
+        column_of[static_cast<std::size_t>(i)] = static_cast<int>(c);
     same_space = column_of[static_cast<std::size_t>(i)] >= 0;
   }
   if (o.method == ManifoldMethod::const_rate && !same_space)
-    throw_usage(parameter("method", "the method") + " const needs a target over the query's own quantities (" + [&] {
+    throw_usage(parameter("method", "the method") +
+                " const needs a target over the query's own quantities (" +
+                [&] {
                   std::string n;
                   for (const auto& s : names) n += (n.empty() ? "" : ",") + s;
                   return n;
-                }() + "); use secant or fd");
+                }() +
+                "); use secant or fd");
   const Eigen::VectorXd range = query_scale(domain);
 
   ManifoldResult best;
@@ -74,16 +81,19 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
     Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(outputs, dims);
     Eigen::VectorXd measured = search.targeted(r.outcome);
     if (same_space) {
-      for (Eigen::Index i = 0; i < dims; ++i) jacobian(column_of[static_cast<std::size_t>(i)], i) = 1;
+      for (Eigen::Index i = 0; i < dims; ++i)
+        jacobian(column_of[static_cast<std::size_t>(i)], i) = 1;
     } else {
-      for (Eigen::Index i = 0; i < dims && !search.done(); ++i) {  // one finite-difference roll-out per dimension
+      for (Eigen::Index i = 0; i < dims && !search.done();
+           ++i) {  // one finite-difference roll-out per dimension
         Eigen::VectorXd step = Eigen::VectorXd::Zero(dims);
         step[i] = o.perturbation * range[i];
         Eigen::VectorXd probe = in_domain(q + step);
         if ((probe - q).norm() < 1e-12) probe = in_domain(q - step);
         if ((probe - q).norm() < 1e-12) continue;  // the hull has no extent here: no information
         const Search::Trial rp = run(probe);
-        jacobian.col(i) = (search.targeted(rp.outcome) - measured) / (probe - q).squaredNorm() * (probe[i] - q[i]);
+        jacobian.col(i) = (search.targeted(rp.outcome) - measured) / (probe - q).squaredNorm() *
+                          (probe[i] - q[i]);
       }
     }
     const Eigen::VectorXd root_weights = target.weights.cwiseSqrt();
@@ -99,7 +109,8 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
       const Eigen::VectorXd measured_next = search.targeted(rn.outcome);
       const Eigen::VectorXd step = next - q;
       if (step.squaredNorm() > 0)  // Broyden's update
-        jacobian += (measured_next - measured - jacobian * step) * step.transpose() / step.squaredNorm();
+        jacobian +=
+            (measured_next - measured - jacobian * step) * step.transpose() / step.squaredNorm();
       q = next;
       measured = measured_next;
       r = rn;
@@ -126,10 +137,13 @@ ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::Ma
       // the gradient at its present slope: error / |grad error|, with
       // grad error = (de/dr) grad r from the reward's shape.
       const double error = r.error;
-      const double de_dr = target.reward_scale * (target.reward_shape == Target::Reward::exp ? -1 / r.reward : -1 / (r.reward * r.reward));
+      const double de_dr =
+          target.reward_scale *
+          (target.reward_shape == Target::Reward::exp ? -1 / r.reward : -1 / (r.reward * r.reward));
       const Eigen::VectorXd grad_error = de_dr * gradient;
       if (!(grad_error.squaredNorm() > 0)) break;
-      const Eigen::VectorXd next = in_domain(q - alpha * error * grad_error / grad_error.squaredNorm());
+      const Eigen::VectorXd next =
+          in_domain(q - alpha * error * grad_error / grad_error.squaredNorm());
       ++best.updates;
       const Search::Trial rn = run(next);
       if (rn.error < r.error) {

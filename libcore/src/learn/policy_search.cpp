@@ -1,28 +1,31 @@
 #include "dmptk/learn/policy_search.hpp"
 
-#include "dmptk/learn/cmaes.hpp"
 #include "dmptk/core/error.hpp"
 #include "dmptk/core/io.hpp"
+#include "dmptk/learn/cmaes.hpp"
 
 #include <algorithm>
 #include <limits>
 
 namespace dmptk {
 
-const char* to_string(PolicyMethod method) { return method == PolicyMethod::power ? "power" : "cmaes"; }
+const char* to_string(PolicyMethod method) {
+  return method == PolicyMethod::power ? "power" : "cmaes";
+}
 
 double default_sigma_fraction(const std::string& group) {
   if (group == "w") return 0.1;
   return 0.02;  // g, tau, release and other movement parameters
 }
 
-Eigen::VectorXd exploration_sigma(const ThetaLayout& layout, const std::vector<GroupSigma>& overrides) {
+Eigen::VectorXd exploration_sigma(const ThetaLayout& layout,
+                                  const std::vector<GroupSigma>& overrides) {
   for (const auto& o : overrides) {
     bool found = false;
     for (Eigen::Index i = 0; i < layout.size() && !found; ++i) found = layout.group(i) == o.group;
     if (!found)
-      throw_usage(parameter("sigma", "the exploration sigma") + ": '" + o.group + "' is not a group that " +
-                  parameter("learn", "the learned groups") + " learns");
+      throw_usage(parameter("sigma", "the exploration sigma") + ": '" + o.group +
+                  "' is not a group that " + parameter("learn", "the learned groups") + " learns");
   }
   Eigen::VectorXd sigma(layout.size());
   for (Eigen::Index i = 0; i < layout.size(); ++i) {
@@ -38,7 +41,8 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Se
                                  const PolicySearchOptions& o) {
   PolicySearchResult best;
   Dmp dmp = start;
-  // Runs theta, and leaves it as executed (tau and release within their limits): that is what is logged and kept.
+  // Runs theta, and leaves it as executed (tau and release within their limits): that is what is
+  // logged and kept.
   auto run = [&](Eigen::VectorXd& theta, const char* what) {
     layout.set(theta, dmp);
     theta = layout.get(dmp);

@@ -23,17 +23,20 @@ void write_all(int fd, const std::string& text, const std::string& path) {
     if (n < 0) throw_data(path, std::string("cannot write the log: ") + std::strerror(errno));
     done += static_cast<std::size_t>(n);
   }
-  if (::fdatasync(fd) != 0) throw_data(path, std::string("cannot sync the log: ") + std::strerror(errno));
+  if (::fdatasync(fd) != 0)
+    throw_data(path, std::string("cannot sync the log: ") + std::strerror(errno));
 }
 
 [[noreturn]] void exists(const std::string& path) {
-  throw_usage("the log " + path + " exists: continue it with " + parameter("resume", "RolloutLog::resume") + " " + path +
+  throw_usage("the log " + path + " exists: continue it with " +
+              parameter("resume", "RolloutLog::resume") + " " + path +
               ", or remove it first (a log is never overwritten)");
 }
 
 }  // namespace
 
-RolloutLog RolloutLog::create(std::string path, std::vector<std::string> parameter_names, Metadata metadata) {
+RolloutLog RolloutLog::create(std::string path, std::vector<std::string> parameter_names,
+                              Metadata metadata) {
   RolloutLog log;
   if (::access(path.c_str(), F_OK) == 0) exists(path);
   log.path_ = std::move(path);
@@ -42,7 +45,8 @@ RolloutLog RolloutLog::create(std::string path, std::vector<std::string> paramet
   return log;
 }
 
-RolloutLog RolloutLog::resume(std::string path, std::vector<std::string> parameter_names, Metadata metadata) {
+RolloutLog RolloutLog::resume(std::string path, std::vector<std::string> parameter_names,
+                              Metadata metadata) {
   RolloutLog log;
   log.path_ = std::move(path);
   log.parameter_names_ = std::move(parameter_names);
@@ -66,29 +70,36 @@ RolloutLog RolloutLog::resume(std::string path, std::vector<std::string> paramet
   if (at < lines.size()) {
     const std::vector<std::string> header = split_commas(lines[at]);
     const std::size_t p = log.parameter_names_.size();
-    bool ok = header.size() >= p + 3 && header[0] == "rollout" && header[header.size() - 2] == "error" &&
-              header.back() == "reward";
+    bool ok = header.size() >= p + 3 && header[0] == "rollout" &&
+              header[header.size() - 2] == "error" && header.back() == "reward";
     for (std::size_t i = 0; ok && i < p; ++i) ok = header[1 + i] == "p." + log.parameter_names_[i];
-    if (!ok) throw_data(name + ":" + std::to_string(at + 1), "not the log of this kind of run (its columns differ)");
+    if (!ok)
+      throw_data(name + ":" + std::to_string(at + 1),
+                 "not the log of this kind of run (its columns differ)");
     log.outcome_columns_.assign(header.begin() + static_cast<long>(1 + p), header.end() - 2);
     log.header_written_ = true;
     for (std::size_t r = at + 1; r < lines.size(); ++r) {
       if (lines[r].empty()) break;
       const std::vector<std::string> fields = split_commas(lines[r]);
       const std::string where = name + ":" + std::to_string(r + 1);
-      if (fields.size() != header.size()) throw_data(where, "the row does not have the header's columns");
+      if (fields.size() != header.size())
+        throw_data(where, "the row does not have the header's columns");
       Eigen::VectorXd row(static_cast<Eigen::Index>(fields.size()));
       for (std::size_t i = 0; i < fields.size(); ++i)
-        if (!read_number(fields[i].data(), fields[i].data() + fields[i].size(), row[static_cast<Eigen::Index>(i)]))
+        if (!read_number(fields[i].data(), fields[i].data() + fields[i].size(),
+                         row[static_cast<Eigen::Index>(i)]))
           throw_data(where, "'" + fields[i] + "' is not a number");
-      if (row[0] != static_cast<double>(++number)) throw_data(where, "the roll-outs are not numbered 1, 2, ...");
+      if (row[0] != static_cast<double>(++number))
+        throw_data(where, "the roll-outs are not numbered 1, 2, ...");
       log.logged_.push_back(row);
     }
   }
   log.fd_ = ::open(name.c_str(), O_WRONLY | O_CLOEXEC);
-  if (log.fd_ < 0 || ::ftruncate(log.fd_, static_cast<off_t>(keep)) != 0 || ::lseek(log.fd_, 0, SEEK_END) < 0)
+  if (log.fd_ < 0 || ::ftruncate(log.fd_, static_cast<off_t>(keep)) != 0 ||
+      ::lseek(log.fd_, 0, SEEK_END) < 0)
     throw_data(name, std::string("cannot continue the log: ") + std::strerror(errno));
-  if (!log.header_written_ && keep > 0 && ::ftruncate(log.fd_, 0) == 0) ::lseek(log.fd_, 0, SEEK_SET);
+  if (!log.header_written_ && keep > 0 && ::ftruncate(log.fd_, 0) == 0)
+    ::lseek(log.fd_, 0, SEEK_SET);
   return log;
 }
 
@@ -124,11 +135,13 @@ RolloutLog::~RolloutLog() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void RolloutLog::check_columns(const std::vector<std::string>& columns, const std::string& where) const {
+void RolloutLog::check_columns(const std::vector<std::string>& columns,
+                               const std::string& where) const {
   if (!enabled()) return;
   for (const std::string& c : columns)  // the log's own columns must stay distinct
     if (c == "rollout" || c == "error" || c == "reward" || c.starts_with("p."))
-      throw_data(where, "its outcome column '" + c + "' has a name the log uses for its own columns");
+      throw_data(where,
+                 "its outcome column '" + c + "' has a name the log uses for its own columns");
 }
 
 std::optional<Eigen::VectorXd> RolloutLog::replay(const Eigen::VectorXd& parameters) {
@@ -137,9 +150,11 @@ std::optional<Eigen::VectorXd> RolloutLog::replay(const Eigen::VectorXd& paramet
   const auto p = parameters.size();
   for (Eigen::Index i = 0; i < p; ++i)
     if (row[1 + i] != parameters[i])
-      throw_data(path_, "roll-out " + std::to_string(replayed_ + 1) + " of the log was made with other parameters (p." +
-                            parameter_names_[static_cast<std::size_t>(i)] + " = " + format_number(row[1 + i]) +
-                            ", this run asks for " + format_number(parameters[i]) +
+      throw_data(path_, "roll-out " + std::to_string(replayed_ + 1) +
+                            " of the log was made with other parameters (p." +
+                            parameter_names_[static_cast<std::size_t>(i)] + " = " +
+                            format_number(row[1 + i]) + ", this run asks for " +
+                            format_number(parameters[i]) +
                             "): the log is of another run or other options");
   ++replayed_;
   return Eigen::VectorXd(row.segment(1 + p, row.size() - 3 - p));
@@ -162,14 +177,21 @@ void RolloutLog::write_header(const std::vector<std::string>& outcome_columns) {
   header_written_ = true;
 }
 
-void RolloutLog::append(long number, const Eigen::VectorXd& parameters, const std::vector<std::string>& outcome_columns,
+void RolloutLog::append(long number, const Eigen::VectorXd& parameters,
+                        const std::vector<std::string>& outcome_columns,
                         const Eigen::VectorXd& outcome, double error, double reward) {
   if (!enabled()) return;
   if (!header_written_) write_header(outcome_columns);
   std::string line = std::to_string(number);
-  for (Eigen::Index i = 0; i < parameters.size(); ++i) line.append(",").append(format_number(parameters[i]));
-  for (Eigen::Index i = 0; i < outcome.size(); ++i) line.append(",").append(format_number(outcome[i]));
-  line.append(",").append(format_number(error)).append(",").append(format_number(reward)).append("\n");
+  for (Eigen::Index i = 0; i < parameters.size(); ++i)
+    line.append(",").append(format_number(parameters[i]));
+  for (Eigen::Index i = 0; i < outcome.size(); ++i)
+    line.append(",").append(format_number(outcome[i]));
+  line.append(",")
+      .append(format_number(error))
+      .append(",")
+      .append(format_number(reward))
+      .append("\n");
   write_all(fd_, line, path_);
 }
 

@@ -23,8 +23,8 @@ Table movement_table(Integrator& integrator, const Dmp& dmp, double dt) {
   return trajectory_to_table(trajectory);
 }
 
-Search::Search(Evaluation& evaluation, Target target, Goal goal, std::vector<std::string> parameter_names,
-               RolloutLog log, Options options)
+Search::Search(Evaluation& evaluation, Target target, Goal goal,
+               std::vector<std::string> parameter_names, RolloutLog log, Options options)
     : evaluation_(evaluation),
       target_(std::move(target)),
       goal_(std::move(goal)),
@@ -38,8 +38,8 @@ Search::Search(Evaluation& evaluation, Target target, Goal goal, std::vector<std
 void Search::bind(std::vector<std::string> columns, const std::string& where) {
   for (const std::string& name : options_.required)
     if (std::find(columns.begin(), columns.end(), name) == columns.end())
-      throw_usage(parameter("success", "the success column") + ": the environment's outcome has no column '" + name +
-                  "'");
+      throw_usage(parameter("success", "the success column") +
+                  ": the environment's outcome has no column '" + name + "'");
   log_.check_columns(columns, where);
   bound_ = target_.bind(columns);
   goal_.bind(columns);
@@ -48,11 +48,13 @@ void Search::bind(std::vector<std::string> columns, const std::string& where) {
 
 Eigen::VectorXd Search::targeted(const Eigen::VectorXd& outcome) const {
   Eigen::VectorXd v(static_cast<Eigen::Index>(bound_.size()));
-  for (std::size_t i = 0; i < bound_.size(); ++i) v[static_cast<Eigen::Index>(i)] = outcome[bound_[i]];
+  for (std::size_t i = 0; i < bound_.size(); ++i)
+    v[static_cast<Eigen::Index>(i)] = outcome[bound_[i]];
   return v;
 }
 
-Search::Trial Search::roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp, std::string_view what) {
+Search::Trial Search::roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp,
+                               std::string_view what) {
   Trial t;
   const long number = rollouts_ + 1;
   if (std::optional<Eigen::VectorXd> logged = log_.replay(parameters)) {
@@ -62,7 +64,8 @@ Search::Trial Search::roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp
     const std::function<Table()> trajectory = [&] {
       try {
         return movement_table(integrator_, dmp, options_.dt);
-      } catch (const Error& e) {  // the movement cannot be made (it overflows, ...): name the roll-out
+      } catch (
+          const Error& e) {  // the movement cannot be made (it overflows, ...): name the roll-out
         std::string where = "roll-out " + std::to_string(number);
         if (!e.where().empty()) where.append(" (").append(e.where()).append(")");
         throw Error(where, e.message(), e.kind());
@@ -89,8 +92,14 @@ Search::Trial Search::roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp
   if (t.reached || rollouts_ >= options_.max_rollouts) done_ = true;
   if (options_.progress) {
     std::string text = "roll-out ";
-    text.append(std::to_string(number)).append(t.replayed ? " (from the log)" : "").append(" (").append(what);
-    text.append("): error ").append(format_number(t.error)).append(", best ").append(format_number(best_.error));
+    text.append(std::to_string(number))
+        .append(t.replayed ? " (from the log)" : "")
+        .append(" (")
+        .append(what);
+    text.append("): error ")
+        .append(format_number(t.error))
+        .append(", best ")
+        .append(format_number(best_.error));
     options_.progress(text.append(t.reached ? ", reached" : ""));
   }
   return t;

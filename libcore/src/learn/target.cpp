@@ -28,14 +28,16 @@ Target Target::from(const std::vector<std::pair<std::string, double>>& values) {
 void Target::weigh(const std::vector<std::pair<std::string, double>>& given) {
   const std::string weights_parameter = parameter("weights", "the weights");
   for (const auto& [name, w] : given) {
-    if (!(w >= 0)) throw_usage(weights_parameter + ": the weight of '" + name + "' must not be negative");
+    if (!(w >= 0))
+      throw_usage(weights_parameter + ": the weight of '" + name + "' must not be negative");
     bool found = false;
     for (std::size_t i = 0; i < columns.size(); ++i)
       if (columns[i] == name) {
         weights[static_cast<Eigen::Index>(i)] = w;
         found = true;
       }
-    if (!found) throw_usage(weights_parameter + ": '" + name + "' is not a column of " + target_parameter());
+    if (!found)
+      throw_usage(weights_parameter + ": '" + name + "' is not a column of " + target_parameter());
   }
 }
 
@@ -48,7 +50,8 @@ std::vector<int> Target::bind(const std::vector<std::string>& outcome) const {
     if (at < 0) {
       std::string have;
       for (const auto& o : outcome) have += (have.empty() ? "" : ",") + o;
-      throw_usage(target_parameter() + ": the environment's outcome has no column '" + c + "' (it has " + have + ")");
+      throw_usage(target_parameter() + ": the environment's outcome has no column '" + c +
+                  "' (it has " + have + ")");
     }
     bound.push_back(at);
   }
@@ -63,7 +66,8 @@ double Target::error(const Eigen::VectorXd& outcome, const std::vector<int>& bou
     sum += weights[k] * d * d;
     largest = std::max(largest, std::sqrt(weights[k]) * std::abs(d));
   }
-  if (std::isfinite(sum) && (sum >= std::numeric_limits<double>::min() || sum == 0)) return std::sqrt(sum);
+  if (std::isfinite(sum) && (sum >= std::numeric_limits<double>::min() || sum == 0))
+    return std::sqrt(sum);
   // The squares overflow (or underflow): the same norm scaled by its largest term.
   if (!std::isfinite(largest)) return largest;
   sum = 0;

@@ -20,6 +20,7 @@ int main() {
   dmptk::Integrator().roll_out(dmp, options, trajectory);
   const Eigen::VectorXd end = trajectory.y.bottomRows(1).transpose();
   const double miss = (end - dmp.g).norm();
-  std::printf("%ld samples, ends %.3g from the goal\n", static_cast<long>(trajectory.samples()), miss);
+  std::printf("%ld samples, ends %.3g from the goal\n", static_cast<long>(trajectory.samples()),
+              miss);
   return miss < 1e-3 ? 0 : 1;
 }

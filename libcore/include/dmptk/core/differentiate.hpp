@@ -17,7 +17,7 @@ struct DifferentiatorOptions {
 };
 
 // yd and ydd get the shape of y (samples x DOF). t must be strictly increasing.
-void differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const DifferentiatorOptions& options,
-                   Eigen::MatrixXd& yd, Eigen::MatrixXd& ydd);
+void differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
+                   const DifferentiatorOptions& options, Eigen::MatrixXd& yd, Eigen::MatrixXd& ydd);
 
 }  // namespace dmptk

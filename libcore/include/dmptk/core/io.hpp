@@ -88,7 +88,7 @@ class Output {
 
  private:
   Output(int fd, std::string name, std::string temp, std::string target, bool to_memory);
-  void drain();                           // writes out and empties the buffer
+  void drain();                                   // writes out and empties the buffer
   void emit(const char* data, std::size_t size);  // to the descriptor, or to text_
   void close_and_discard() noexcept;
 
@@ -97,7 +97,7 @@ class Output {
   std::string temp_;    // temporary file, when writing atomically
   std::string target_;  // final path, when writing atomically
   bool memory_ = false;
-  std::string text_;    // collected output, when writing to memory
+  std::string text_;  // collected output, when writing to memory
   std::vector<char> buffer_;
 };
 

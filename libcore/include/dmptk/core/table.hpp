@@ -18,7 +18,7 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 
 struct Table {
   std::vector<std::pair<std::string, std::string>> metadata;  // in file order
-  std::vector<std::string> notes;                              // '#' lines that are not key=value
+  std::vector<std::string> notes;                             // '#' lines that are not key=value
   std::vector<std::string> columns;
   RowMatrix data;  // rows x columns
   // Where the table came from, for messages: "file:line" of its header, or "file: byte N".
@@ -50,7 +50,8 @@ bool valid_name(std::string_view name);
 inline bool read_number(const char* first, const char* last, double& value) noexcept {
   while (first < last && (*first == ' ' || *first == '\t')) ++first;
   while (last > first && (last[-1] == ' ' || last[-1] == '\t')) --last;
-  if (first < last && *first == '+' && last - first > 1 && first[1] != '-' && first[1] != '+') ++first;
+  if (first < last && *first == '+' && last - first > 1 && first[1] != '-' && first[1] != '+')
+    ++first;
   if (first == last) return false;
   const auto [ptr, ec] = std::from_chars(first, last, value);
   return ec == std::errc() && ptr == last && std::isfinite(value);

@@ -15,9 +15,9 @@ namespace dmptk {
 struct Trajectory {
   Eigen::VectorXd t;
   std::vector<std::string> dofs;
-  Eigen::MatrixXd y;    // samples x DOF
-  Eigen::MatrixXd yd;   // empty, or samples x DOF
-  Eigen::MatrixXd ydd;  // empty, or samples x DOF
+  Eigen::MatrixXd y;                                          // samples x DOF
+  Eigen::MatrixXd yd;                                         // empty, or samples x DOF
+  Eigen::MatrixXd ydd;                                        // empty, or samples x DOF
   std::vector<std::pair<std::string, std::string>> metadata;  // without kind
 
   Eigen::Index samples() const { return t.size(); }

@@ -58,8 +58,8 @@ class Basis {
   void activations(const Eigen::VectorXd& x, Eigen::MatrixXd& psi) const;
   // sum and dsum are scratch (x.size()); rows where every Psi_k underflows are
   // recomputed by the scalar, shifted form.
-  void normalised(const Eigen::VectorXd& x, Eigen::MatrixXd& phi, Eigen::MatrixXd& dphi_dx, Eigen::VectorXd& sum,
-                  Eigen::VectorXd& dsum) const;
+  void normalised(const Eigen::VectorXd& x, Eigen::MatrixXd& phi, Eigen::MatrixXd& dphi_dx,
+                  Eigen::VectorXd& sum, Eigen::VectorXd& dsum) const;
 
  private:
   Eigen::VectorXd centres_;

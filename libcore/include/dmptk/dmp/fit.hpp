@@ -17,8 +17,8 @@
 #pragma once
 
 #include "dmptk/core/differentiate.hpp"
-#include "dmptk/dmp/dmp.hpp"
 #include "dmptk/core/trajectory.hpp"
+#include "dmptk/dmp/dmp.hpp"
 
 #include <Eigen/Core>
 
@@ -52,7 +52,8 @@ struct FitReport {
 const char* to_string(FitMethod method);
 const char* to_string(RobustLoss loss);
 
-// Throws Error if the demonstration cannot be fitted (too few samples, g = y0 with amplitude scaling).
+// Throws Error if the demonstration cannot be fitted (too few samples, g = y0 with amplitude
+// scaling).
 Dmp fit_dmp(const Trajectory& demo, const FitOptions& options);
 FitReport reproduction_error(const Dmp& dmp, const Trajectory& demo);
 
@@ -67,16 +68,18 @@ struct NormalEquations {
   Eigen::MatrixXd rhs;     // basis x DOF
 };
 NormalEquations ls_normal_equations(const Trajectory& demo, const FitOptions& options);
-// (normal + lambda I)^-1 rhs with lambda = ridge * trace(normal) / basis; adds lambda to normal's diagonal.
+// (normal + lambda I)^-1 rhs with lambda = ridge * trace(normal) / basis; adds lambda to normal's
+// diagonal.
 Eigen::MatrixXd solve_ridge(Eigen::MatrixXd& normal, const Eigen::MatrixXd& rhs, double ridge);
 
 // Phase x_j (eq. 3) and forcing-term targets (samples x DOF) of sampled
 // positions with their velocities and accelerations.
 void forcing_targets(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& yd,
-                     const Eigen::MatrixXd& ydd, const DmpConstants& constants, double tau, const Eigen::VectorXd& g,
-                     Eigen::VectorXd& x, Eigen::MatrixXd& targets);
+                     const Eigen::MatrixXd& ydd, const DmpConstants& constants, double tau,
+                     const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::MatrixXd& targets);
 // The demonstration with yd, ydd filled (given, or by the differentiator) and
 // `tail` seconds of rest at its last position appended at its mean sample interval.
-Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator, double tail);
+Trajectory with_rest_tail(const Trajectory& demo, const DifferentiatorOptions& differentiator,
+                          double tail);
 
 }  // namespace dmptk

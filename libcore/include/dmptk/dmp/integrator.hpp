@@ -11,8 +11,8 @@
 // interpolation of f approximates: O(H^4). Start at rest (z = 0).
 #pragma once
 
-#include "dmptk/dmp/dmp.hpp"
 #include "dmptk/core/trajectory.hpp"
+#include "dmptk/dmp/dmp.hpp"
 
 #include <Eigen/Core>
 
@@ -21,10 +21,10 @@
 namespace dmptk {
 
 struct RollOutOptions {
-  double dt = 0.002;            // output sample interval, seconds
-  double duration = -1;         // seconds; < 0 means tau
-  bool velocities = false;      // fill Trajectory::yd
-  bool accelerations = false;   // fill Trajectory::ydd
+  double dt = 0.002;           // output sample interval, seconds
+  double duration = -1;        // seconds; < 0 means tau
+  bool velocities = false;     // fill Trajectory::yd
+  bool accelerations = false;  // fill Trajectory::ydd
 };
 
 // Reusable workspace: after a first call with the same sizes, the numeric work of
@@ -57,17 +57,17 @@ class Integrator {
   int basis_size_ = -1;
   DmpConstants constants_;
   StepMap map_;
-  std::vector<int> substeps_;          // per sample interval
-  Eigen::VectorXd sample_s_;           // samples, phase time
-  std::vector<Eigen::Index> cell_of_;  // per integration point: its forcing-grid cell
-  Eigen::MatrixXd hermite_;            // per integration point: u and the interpolation weights
-  Eigen::VectorXd s_;                  // integration points, phase time
-  Eigen::MatrixXd f_, df_;             // integration points x DOF
+  std::vector<int> substeps_;              // per sample interval
+  Eigen::VectorXd sample_s_;               // samples, phase time
+  std::vector<Eigen::Index> cell_of_;      // per integration point: its forcing-grid cell
+  Eigen::MatrixXd hermite_;                // per integration point: u and the interpolation weights
+  Eigen::VectorXd s_;                      // integration points, phase time
+  Eigen::MatrixXd f_, df_;                 // integration points x DOF
   Eigen::VectorXd grid_, x_, sum_, dsum_;  // forcing grid: phase time, phase, scratch
-  Eigen::MatrixXd phi_, dphi_;         // forcing grid x basis
-  Eigen::MatrixXd grid_f_, grid_df_;   // forcing grid x DOF
+  Eigen::MatrixXd phi_, dphi_;             // forcing grid x basis
+  Eigen::MatrixXd grid_f_, grid_df_;       // forcing grid x DOF
   Eigen::VectorXd amplitude_;
-  Eigen::VectorXd y_, z_;              // per DOF, phase time
+  Eigen::VectorXd y_, z_;  // per DOF, phase time
 };
 
 // Largest internal step in phase time for N basis functions.

@@ -23,7 +23,9 @@ class ThetaLayout {
   // Per entry: its column name in the dmp table (w3.s1, g.e1, tau, release).
   const std::vector<std::string>& names() const { return names_; }
   // Per entry: the group it belongs to.
-  const std::string& group(Eigen::Index i) const { return groups_[static_cast<std::size_t>(entries_[static_cast<std::size_t>(i)].group)]; }
+  const std::string& group(Eigen::Index i) const {
+    return groups_[static_cast<std::size_t>(entries_[static_cast<std::size_t>(i)].group)];
+  }
   // Per entry: the scale of its group in the start (see power-learn(1)):
   // w.<dof>: the RMS of that DOF's weights; g: the largest |g - y0| over the
   // DOFs; tau: tau; a parameter: its magnitude. A zero scale becomes 1.

@@ -27,7 +27,8 @@ class ExampleCache {
  public:
   ExampleCache(std::string dir, const FitOptions& options, const GpOptions& gp);
   ExampleSummary summary(long id, const Eigen::VectorXd& query);
-  std::optional<GpHyperparameterSet> hyperparameters(long revision, const std::vector<long>& ids) const;
+  std::optional<GpHyperparameterSet> hyperparameters(long revision,
+                                                     const std::vector<long>& ids) const;
   void store(long revision, const std::vector<long>& ids, const GpHyperparameterSet& set) const;
   const std::string& directory() const { return cache_; }
 
@@ -49,7 +50,8 @@ class DatabaseModel {
   // The generalizer for the examples nearest to q (all when neighbours <= 0),
   // reused while the set stays the same. Warnings of a hyperparameter fit are
   // added to `warnings` once.
-  const Generalizer& for_query(const Eigen::VectorXd& q, int neighbours, std::vector<std::string>& warnings);
+  const Generalizer& for_query(const Eigen::VectorXd& q, int neighbours,
+                               std::vector<std::string>& warnings);
 
  private:
   std::vector<ExampleSummary> summaries_of(const std::vector<int>& rows);

@@ -12,10 +12,10 @@
 // regression (gp.hpp) on the example queries.
 #pragma once
 
+#include "dmptk/core/trajectory.hpp"
 #include "dmptk/dmp/dmp.hpp"
 #include "dmptk/dmp/fit.hpp"
 #include "dmptk/generalize/gp.hpp"
-#include "dmptk/core/trajectory.hpp"
 
 #include <Eigen/Core>
 
@@ -56,7 +56,8 @@ struct ExampleSummary {
 ExampleSummary summarize(const Example& example, const FitOptions& options);
 // One-row binary-friendly tables (the database's cache) and back.
 Table summary_to_table(const ExampleSummary& summary);
-ExampleSummary summary_from_table(const Table& table, const std::string& id, const Eigen::VectorXd& query);
+ExampleSummary summary_from_table(const Table& table, const std::string& id,
+                                  const Eigen::VectorXd& query);
 
 // Hyperparameters of the GPs by output name ("y0.<dof>", "g.<dof>", "tau", parameter names).
 using GpHyperparameterSet = std::vector<std::pair<std::string, GpHyperparameters>>;
@@ -91,8 +92,8 @@ class Generalizer {
 
 // Indices of the k example queries (rows) nearest to q, distances scaled per
 // dimension by `scale`; all of them when k <= 0 or k >= the count. Nearest first.
-std::vector<int> nearest_queries(const Eigen::MatrixXd& queries, const Eigen::VectorXd& scale, const Eigen::VectorXd& q,
-                                 int k);
+std::vector<int> nearest_queries(const Eigen::MatrixXd& queries, const Eigen::VectorXd& scale,
+                                 const Eigen::VectorXd& q, int k);
 // The range of each column (1 where it is 0): the distance scale of the kernel.
 Eigen::VectorXd query_scale(const Eigen::MatrixXd& queries);
 

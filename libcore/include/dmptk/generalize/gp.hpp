@@ -18,16 +18,17 @@
 namespace dmptk {
 
 struct GpHyperparameters {
-  Eigen::VectorXd length;       // per query dimension
-  double signal_variance = 1;   // of the standardised targets
-  double noise_variance = 1e-4; // of the standardised targets
+  Eigen::VectorXd length;        // per query dimension
+  double signal_variance = 1;    // of the standardised targets
+  double noise_variance = 1e-4;  // of the standardised targets
 };
 
 struct GpOptions {
   bool optimise = true;
-  bool prior = true;           // log-normal priors: centred on the start values, sd prior_width (natural log)
+  bool prior =
+      true;  // log-normal priors: centred on the start values, sd prior_width (natural log)
   double prior_width = 1.5;
-  double jitter = 1e-8;        // added to the diagonal, times the signal variance
+  double jitter = 1e-8;  // added to the diagonal, times the signal variance
   int max_iterations = 200;
 };
 
@@ -46,12 +47,15 @@ class GaussianProcess {
   // False when the optimiser failed or did not converge; message says how.
   bool converged() const { return converged_; }
   const std::string& message() const { return message_; }
-  double log_likelihood() const { return log_likelihood_; }  // at the hyperparameters, standardised targets
+  double log_likelihood() const {
+    return log_likelihood_;
+  }  // at the hyperparameters, standardised targets
 
   // Log marginal likelihood of standardised targets (eq. 5.8) and, if gradient
   // is given, its gradient with respect to [log l_i..., log s_f^2, log s_n^2].
   static double log_marginal_likelihood(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                                        const GpHyperparameters& hyper, double jitter, Eigen::VectorXd* gradient);
+                                        const GpHyperparameters& hyper, double jitter,
+                                        Eigen::VectorXd* gradient);
 
  private:
   void factorise();

@@ -17,7 +17,8 @@ namespace dmptk {
 class Cmaes {
  public:
   // `population` 0: 4 + floor(3 ln n).
-  Cmaes(Eigen::VectorXd mean, Eigen::VectorXd scale, double sigma, int population, std::uint64_t seed);
+  Cmaes(Eigen::VectorXd mean, Eigen::VectorXd scale, double sigma, int population,
+        std::uint64_t seed);
 
   // The next candidate: a reference into the learner, valid until the next call.
   const Eigen::VectorXd& ask();
@@ -36,7 +37,8 @@ class Cmaes {
   Eigen::VectorXd weights_;
   double mu_eff_, c_sigma_, d_sigma_, c_c_, c_1_, c_mu_, chi_n_;
   Eigen::VectorXd scale_, mean_, p_sigma_, p_c_, eigenvalues_sqrt_;
-  Eigen::MatrixXd c_, b_, z_, y_;  // covariance, its eigenvectors; per candidate: N(0,I) draw, B D z
+  Eigen::MatrixXd c_, b_, z_,
+      y_;  // covariance, its eigenvectors; per candidate: N(0,I) draw, B D z
   Eigen::VectorXd candidate_, scaled_;
   std::vector<double> costs_;
   std::vector<int> order_;

@@ -16,10 +16,10 @@ namespace dmptk {
 
 // One roll-out's movement, as the learner has it.
 struct Movement {
-  long number = 0;                                   // the roll-out's number in the run: 1, 2, ...
-  const Eigen::VectorXd& parameters;                 // the learner's query q or theta
+  long number = 0;                    // the roll-out's number in the run: 1, 2, ...
+  const Eigen::VectorXd& parameters;  // the learner's query q or theta
   const std::vector<std::string>& parameter_names;
-  const std::function<Table()>& trajectory;          // integrated when asked for
+  const std::function<Table()>& trajectory;  // integrated when asked for
 };
 
 class Evaluation {
@@ -40,8 +40,10 @@ class FunctionEvaluation final : public Evaluation {
  public:
   using OfParameters = std::function<Eigen::VectorXd(const Eigen::VectorXd& parameters)>;
   using OfTrajectory = std::function<Eigen::VectorXd(const Table& trajectory)>;
-  FunctionEvaluation(std::vector<std::string> columns, OfParameters of_parameters, std::string name = "function");
-  FunctionEvaluation(std::vector<std::string> columns, OfTrajectory of_trajectory, std::string name = "function");
+  FunctionEvaluation(std::vector<std::string> columns, OfParameters of_parameters,
+                     std::string name = "function");
+  FunctionEvaluation(std::vector<std::string> columns, OfTrajectory of_trajectory,
+                     std::string name = "function");
 
   Eigen::VectorXd evaluate(const Movement& movement) override;
   const std::vector<std::string>& outcome_columns() const override { return columns_; }

@@ -23,7 +23,8 @@ class Goal {
   };
   // The group of the target's columns `names` within `tolerance`; a usage
   // error names a column the target lacks or a tolerance that is not positive.
-  static Tolerance tolerance_group(const std::vector<std::string>& names, double tolerance, const Target& target);
+  static Tolerance tolerance_group(const std::vector<std::string>& names, double tolerance,
+                                   const Target& target);
 
   Goal(double precision, std::string success = {}, std::vector<Tolerance> tolerances = {})
       : precision_(precision), success_(std::move(success)), tolerances_(std::move(tolerances)) {}

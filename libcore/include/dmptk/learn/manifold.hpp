@@ -28,23 +28,25 @@ const char* to_string(ManifoldMethod method);
 
 struct ManifoldOptions {
   ManifoldMethod method = ManifoldMethod::secant;
-  double rate = 1.0;            // alpha of eq. (14); the fd step's damping
-  double perturbation = 0.02;   // fd and the secant's start: dq_i as a fraction of the query range
+  double rate = 1.0;           // alpha of eq. (14); the fd step's damping
+  double perturbation = 0.02;  // fd and the secant's start: dq_i as a fraction of the query range
 };
 
 struct ManifoldResult {
   Eigen::VectorXd query;  // the best roll-out's
   Dmp dmp;                // its movement
   double error = 0;
-  long rollouts = 0;      // in this search (replayed ones included)
-  long updates = 0;       // parameter updates
+  long rollouts = 0;  // in this search (replayed ones included)
+  long updates = 0;   // parameter updates
   bool reached = false;
 };
 
 // `names`: the query's parameter names (the database's); `initial`: the start.
 // The roll-outs go through `search` (its goal, budget and log); its parameters are q.
-ManifoldResult learn_on_manifold(const Generalizer& generalizer, const Eigen::MatrixXd& example_queries,
-                                 const std::vector<std::string>& names, const Eigen::VectorXd& initial,
-                                 Search& search, const ManifoldOptions& options);
+ManifoldResult learn_on_manifold(const Generalizer& generalizer,
+                                 const Eigen::MatrixXd& example_queries,
+                                 const std::vector<std::string>& names,
+                                 const Eigen::VectorXd& initial, Search& search,
+                                 const ManifoldOptions& options);
 
 }  // namespace dmptk

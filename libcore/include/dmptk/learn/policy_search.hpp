@@ -7,9 +7,9 @@
 // execution's.
 #pragma once
 
+#include "dmptk/dmp/theta.hpp"
 #include "dmptk/learn/power.hpp"
 #include "dmptk/learn/search.hpp"
-#include "dmptk/dmp/theta.hpp"
 
 #include <cstdint>
 #include <string>
@@ -32,8 +32,8 @@ struct PolicySearchOptions {
   PolicyMethod method = PolicyMethod::power;
   std::vector<GroupSigma> sigma;  // overrides of default_sigma_fraction
   PowerOptions power;
-  int rollouts_per_update = 1;    // PoWER
-  int population = 0;             // CMA-ES's lambda; 0: 4 + floor(3 ln n)
+  int rollouts_per_update = 1;  // PoWER
+  int population = 0;           // CMA-ES's lambda; 0: 4 + floor(3 ln n)
   std::uint64_t seed = 1;
 };
 
@@ -46,7 +46,8 @@ struct PolicySearchResult {
 };
 
 // Per entry of `layout`: sigma_0 = fraction x scale.
-Eigen::VectorXd exploration_sigma(const ThetaLayout& layout, const std::vector<GroupSigma>& overrides);
+Eigen::VectorXd exploration_sigma(const ThetaLayout& layout,
+                                  const std::vector<GroupSigma>& overrides);
 
 // The roll-outs go through `search` (its goal, budget and log); its parameters are theta.
 PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Search& search,

@@ -19,8 +19,8 @@
 namespace dmptk {
 
 struct PowerOptions {
-  int best = 10;                // roll-outs the importance sampler uses
-  double decay = 1.0;           // per update
+  int best = 10;       // roll-outs the importance sampler uses
+  double decay = 1.0;  // per update
   bool adapt_variance = false;
   double min_sigma = 0.05, max_sigma = 2.0;  // clip of the adapted sigma, factors of sigma_0
 };

@@ -21,11 +21,13 @@ class RolloutLog {
   RolloutLog() = default;
   // A new log at `path`: refused now if the file exists; created with the
   // first roll-out (a run that fails before any leaves no empty log).
-  static RolloutLog create(std::string path, std::vector<std::string> parameter_names, Metadata metadata);
+  static RolloutLog create(std::string path, std::vector<std::string> parameter_names,
+                           Metadata metadata);
   // Continues the log at `path`: its rows are replayed, then new ones
   // appended. A last line cut short by a kill is dropped (and cut off the
   // file); a header of other parameters is an error.
-  static RolloutLog resume(std::string path, std::vector<std::string> parameter_names, Metadata metadata);
+  static RolloutLog resume(std::string path, std::vector<std::string> parameter_names,
+                           Metadata metadata);
   RolloutLog(RolloutLog&& other) noexcept;
   RolloutLog& operator=(RolloutLog&& other) noexcept;
   RolloutLog(const RolloutLog&) = delete;
@@ -37,13 +39,15 @@ class RolloutLog {
   // A resumed log's outcome columns (empty when it had no header).
   const std::vector<std::string>& outcome_columns() const { return outcome_columns_; }
   // A data error at `where` when an outcome column has a name of the log's own columns.
-  void check_columns(const std::vector<std::string>& outcome_columns, const std::string& where) const;
+  void check_columns(const std::vector<std::string>& outcome_columns,
+                     const std::string& where) const;
   // The next logged roll-out's outcome, if any is left to replay; a data error
   // when it was made with other parameters (the log of another run).
   std::optional<Eigen::VectorXd> replay(const Eigen::VectorXd& parameters);
   // Appends roll-out `number` (the header first) and syncs it.
-  void append(long number, const Eigen::VectorXd& parameters, const std::vector<std::string>& outcome_columns,
-              const Eigen::VectorXd& outcome, double error, double reward);
+  void append(long number, const Eigen::VectorXd& parameters,
+              const std::vector<std::string>& outcome_columns, const Eigen::VectorXd& outcome,
+              double error, double reward);
 
  private:
   void write_header(const std::vector<std::string>& outcome_columns);

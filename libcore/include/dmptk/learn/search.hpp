@@ -34,9 +34,9 @@ Table movement_table(Integrator& integrator, const Dmp& dmp, double dt);
 class Search {
  public:
   struct Options {
-    long max_rollouts = 100;             // the budget
-    double dt = -1;                      // roll-out sample interval; <= 0: the DMP's sample_dt
-    std::vector<std::string> required;   // outcome columns that must exist, besides the target's
+    long max_rollouts = 100;            // the budget
+    double dt = -1;                     // roll-out sample interval; <= 0: the DMP's sample_dt
+    std::vector<std::string> required;  // outcome columns that must exist, besides the target's
     // Told of each roll-out: "roll-out N[ (from the log)] (what): error E, best B[, reached]".
     std::function<void(const std::string&)> progress;
   };

@@ -25,8 +25,9 @@ struct FlightOptions {
   Ball ball;
   double gravity = standard_gravity;
   double plane_height = 0;  // the target plane z = plane_height
-  double step = 5e-3;       // RK4 step with drag, s (landing within 3e-12 m of a 1e-5 s step, bench/README.md)
-  double max_time = 30;     // give up after this flight time, s
+  double step =
+      5e-3;  // RK4 step with drag, s (landing within 3e-12 m of a 1e-5 s step, bench/README.md)
+  double max_time = 30;  // give up after this flight time, s
 };
 
 struct PlaneCrossing {
@@ -39,10 +40,11 @@ struct PlaneCrossing {
 };
 
 // Where a ball released at p0 with velocity v0 crosses the plane going down.
-PlaneCrossing plane_crossing(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const FlightOptions& options);
+PlaneCrossing plane_crossing(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                             const FlightOptions& options);
 
 // Position and velocity t seconds after release.
-void flight_state(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, double t, const FlightOptions& options,
-                  Eigen::Vector3d& p, Eigen::Vector3d& v);
+void flight_state(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, double t,
+                  const FlightOptions& options, Eigen::Vector3d& p, Eigen::Vector3d& v);
 
 }  // namespace dmptk

@@ -4,20 +4,21 @@
 // vision system (section V).
 #pragma once
 
-#include "dmptk/world/ballistics.hpp"
 #include "dmptk/core/rng.hpp"
 #include "dmptk/core/table.hpp"
+#include "dmptk/world/ballistics.hpp"
 
 #include <Eigen/Core>
 
 namespace dmptk {
 
 struct CameraOptions {
-  double rate = 120;     // frames per second; frames at k / rate from the trajectory's start
-  double noise = 0;      // m, standard deviation per coordinate
-  double dropout = 0;    // probability that a frame has no observation
-  double outliers = 0;   // probability that an observation is a wrong blob
-  double outlier_range = 0.5;  // m: a wrong blob is uniform within this distance per axis of the ball
+  double rate = 120;    // frames per second; frames at k / rate from the trajectory's start
+  double noise = 0;     // m, standard deviation per coordinate
+  double dropout = 0;   // probability that a frame has no observation
+  double outliers = 0;  // probability that an observation is a wrong blob
+  double outlier_range =
+      0.5;  // m: a wrong blob is uniform within this distance per axis of the ball
 };
 
 struct Observations {
@@ -27,8 +28,9 @@ struct Observations {
 
 // The frames from the release (at release_time) until the ball crosses the
 // target plane (or max_time), the ball seen where the flight puts it.
-Observations observe_flight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, double release_time,
-                            double flight_time, const FlightOptions& flight, const CameraOptions& camera, Rng& rng);
+Observations observe_flight(const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                            double release_time, double flight_time, const FlightOptions& flight,
+                            const CameraOptions& camera, Rng& rng);
 
 // kind=observations, rate=<camera rate>, columns t,x,y,z (what track-ball reads).
 Table observations_to_table(const Observations& seen, double rate);

@@ -15,8 +15,8 @@
 // The string is 0.37 m as in the paper (dm_control: 0.3 m).
 #pragma once
 
-#include "dmptk/world/ballistics.hpp"
 #include "dmptk/core/trajectory.hpp"
+#include "dmptk/world/ballistics.hpp"
 
 #include <Eigen/Core>
 
@@ -58,8 +58,9 @@ struct CupSample {
 
 // The ball starts hanging at rest, the string straight down. t, x, z: the cup's
 // trajectory (rim centre), sampled; it is interpolated linearly between samples.
-CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, const Eigen::VectorXd& z,
-                        const CupWorld& world, std::vector<CupSample>* trace = nullptr);
+CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x,
+                        const Eigen::VectorXd& z, const CupWorld& world,
+                        std::vector<CupSample>* trace = nullptr);
 
 // The demonstration swings of the paper's Fig. 5a/5b, one family: the cup
 // draws back by `back` (m, -x) in back_time, then moves forward to +forward
@@ -68,7 +69,8 @@ CupOutcome simulate_cup(const Eigen::VectorXd& t, const Eigen::VectorXd& x, cons
 // x is linear in `back`, so the mean of two swings is the swing of the mean.
 struct CupSwing {
   double back = 0.19;  // m
-  double back_time = 0.25, forward = 0.2, forward_time = 0.3, lift = 0.3, duration = 1.6;  // s and m
+  double back_time = 0.25, forward = 0.2, forward_time = 0.3, lift = 0.3,
+         duration = 1.6;     // s and m
   double sample_dt = 0.002;  // s
 };
 inline constexpr double cup_swing_short = 0.16;  // back (m) of the swing that falls short
@@ -81,7 +83,7 @@ Trajectory cup_swing(const CupSwing& swing);
 struct BallState {
   Eigen::Vector2d p, v;
 };
-BallState cup_step(const BallState& ball, const Eigen::Vector2d& cup, const Eigen::Vector2d& cup_velocity,
-                   const CupWorld& world);
+BallState cup_step(const BallState& ball, const Eigen::Vector2d& cup,
+                   const Eigen::Vector2d& cup_velocity, const CupWorld& world);
 
 }  // namespace dmptk

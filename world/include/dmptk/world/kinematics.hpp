@@ -16,9 +16,9 @@ struct ChainJoint {
   std::string name;
   Type type = Type::fixed;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent link frame -> joint frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();            // in the joint frame, unit length
-  double lower = 0, upper = 0;                                 // position limits (rad or m)
-  double velocity = 0;                                         // velocity limit; 0: none given
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // in the joint frame, unit length
+  double lower = 0, upper = 0;                               // position limits (rad or m)
+  double velocity = 0;                                       // velocity limit; 0: none given
   bool position_limited = false;
 };
 
@@ -27,7 +27,8 @@ class Chain {
   // Parses URDF text; the chain runs from the root link to `tip` (default: the
   // only leaf, which exists when no link has two child joints). Errors are
   // Error(source, "invalid URDF: ...") with urdfdom's own message, never on the console.
-  static Chain from_urdf(const std::string& xml, const std::string& source, const std::string& tip = "");
+  static Chain from_urdf(const std::string& xml, const std::string& source,
+                         const std::string& tip = "");
   static Chain load(const std::string& path, const std::string& tip = "");
 
   const std::string& base() const { return base_; }
@@ -35,7 +36,9 @@ class Chain {
   // Movable joints, base to tip.
   int dof() const { return static_cast<int>(movable_.size()); }
   const std::vector<std::string>& joint_names() const { return names_; }
-  const ChainJoint& joint(int i) const { return joints_[static_cast<std::size_t>(movable_[static_cast<std::size_t>(i)])]; }
+  const ChainJoint& joint(int i) const {
+    return joints_[static_cast<std::size_t>(movable_[static_cast<std::size_t>(i)])];
+  }
   // Index among the movable joints, or -1.
   int index(std::string_view joint_name) const;
 

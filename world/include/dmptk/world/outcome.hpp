@@ -36,7 +36,8 @@ std::vector<double> throw_outcome_row(const ThrowOutcome& outcome, const FlightO
 
 const std::vector<std::string>& tracked_outcome_columns();
 // `observations`: how many the fit had.
-std::vector<double> tracked_outcome_row(const BallisticFit& fit, long observations, const FlightOptions& flight);
+std::vector<double> tracked_outcome_row(const BallisticFit& fit, long observations,
+                                        const FlightOptions& flight);
 
 const std::vector<std::string>& cup_outcome_columns();
 std::vector<double> cup_outcome_row(const CupOutcome& outcome);

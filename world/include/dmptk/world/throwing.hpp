@@ -7,9 +7,9 @@
 // forward kinematics of q, its velocity the Jacobian's linear rows times q'.
 #pragma once
 
+#include "dmptk/core/trajectory.hpp"
 #include "dmptk/world/ballistics.hpp"
 #include "dmptk/world/kinematics.hpp"
-#include "dmptk/core/trajectory.hpp"
 
 #include <Eigen/Core>
 
@@ -35,7 +35,9 @@ struct ThrowOutcome {
   double limit_velocity = 0;  // rad/s (or m/s)
 };
 
-// Throws Error when a trajectory column is not a joint of the chain, or the release is outside [0, 1].
-ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& trajectory, const ThrowOptions& options);
+// Throws Error when a trajectory column is not a joint of the chain, or the release is outside [0,
+// 1].
+ThrowOutcome simulate_throw(const Chain& chain, const Trajectory& trajectory,
+                            const ThrowOptions& options);
 
 }  // namespace dmptk

@@ -6,8 +6,8 @@
 // that gross outliers (wrong blobs, reflections) do not pull the estimate.
 #pragma once
 
-#include "dmptk/world/ballistics.hpp"
 #include "dmptk/dmp/fit.hpp"
+#include "dmptk/world/ballistics.hpp"
 
 #include <Eigen/Core>
 
@@ -15,7 +15,8 @@ namespace dmptk {
 
 struct TrackOptions {
   RobustLoss loss = RobustLoss::huber;
-  double loss_scale = 0.01;  // m: residuals beyond it count as outliers (Huber: linear; Cauchy: fading)
+  double loss_scale =
+      0.01;  // m: residuals beyond it count as outliers (Huber: linear; Cauchy: fading)
   double gravity = standard_gravity;
   // With drag, the model is throw-sim's flight with quadratic drag (integrated
   // by RK4 at `step`), fitted by Ceres from the drag-free solution.
@@ -30,11 +31,12 @@ struct BallisticFit {
   double t0 = 0;
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  // position at t0
   Eigen::Vector3d v0 = Eigen::Vector3d::Zero();  // velocity at t0
-  double rms = 0;   // RMS residual norm over the inliers, m
-  int inliers = 0;  // observations within 3 loss scales of the fit
+  double rms = 0;                                // RMS residual norm over the inliers, m
+  int inliers = 0;                               // observations within 3 loss scales of the fit
 };
 
 // t (n), xyz (n x 3); needs at least 3 observations at distinct times. Throws Error otherwise.
-BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz, const TrackOptions& options);
+BallisticFit fit_ballistic(const Eigen::VectorXd& t, const Eigen::MatrixXd& xyz,
+                           const TrackOptions& options);
 
 }  // namespace dmptk
