@@ -24,6 +24,7 @@
 #include "dmptk/world/camera.hpp"
 #include "dmptk/world/cup.hpp"
 #include "dmptk/world/kinematics.hpp"
+#include "dmptk/world/outcome.hpp"
 #include "dmptk/world/throw_plan.hpp"
 #include "dmptk/world/throwing.hpp"
 #include "dmptk/world/tracking.hpp"
@@ -168,12 +169,6 @@ void BM_ThrowParse(benchmark::State& state, bool binary) {
                           static_cast<std::int64_t>((binary ? w.binary : w.csv).size()));
 }
 
-// Columns and row of throw-sim's outcome (tools/throw-sim.cpp).
-const std::vector<std::string> throw_outcome_columns = {
-    "landed",     "x",          "y",          "angle",          "t_flight",
-    "t_land",     "t_release",  "release.x",  "release.y",      "release.z",
-    "release.vx", "release.vy", "release.vz", "limit_position", "limit_velocity"};
-
 void BM_ThrowParseSimulate(benchmark::State& state, bool binary, bool drag, bool row) {
   const ThrowWorld& w = throw_world();
   const dmptk::ThrowOptions o = throw_options(drag);
@@ -187,7 +182,7 @@ void BM_ThrowParseSimulate(benchmark::State& state, bool binary, bool drag, bool
     out.reset();
     out.emplace(dmptk::Output::to_string());
     rows.emplace(*out, std::vector<std::pair<std::string, std::string>>{{"kind", "throw-outcome"}},
-                 throw_outcome_columns);
+                 dmptk::throw_outcome_columns());
     since_reset = 0;
   };
   if (row) reset_output();
@@ -199,24 +194,7 @@ void BM_ThrowParseSimulate(benchmark::State& state, bool binary, bool drag, bool
         dmptk::simulate_throw(w.chain, dmptk::trajectory_from_table(table), o);
     benchmark::DoNotOptimize(r);
     if (row) {
-      const Vector3d& p = r.release_position;
-      const Vector3d& v = r.release_velocity;
-      const double values[] = {r.landed ? 1.0 : 0.0,
-                               r.crossing.position.x(),
-                               r.crossing.position.y(),
-                               r.crossing.angle,
-                               r.crossing.time,
-                               r.release_time + r.crossing.time,
-                               r.release_time,
-                               p.x(),
-                               p.y(),
-                               p.z(),
-                               v.x(),
-                               v.y(),
-                               v.z(),
-                               r.limit_position,
-                               r.limit_velocity};
-      rows->write_row(values);
+      rows->write_row(dmptk::throw_outcome_row(r, o.flight));
       out->flush();
       if (++since_reset == 4096) {  // keep the collected text small
         state.PauseTiming();

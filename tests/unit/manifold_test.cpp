@@ -4,6 +4,7 @@
 
 #include "learner_test_support.hpp"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <cmath>
