@@ -3,6 +3,11 @@
 # passes dmp-db check, and every add that returned 0 (and printed its id) is
 # still listed. The kills land anywhere from the start to after the index
 # rename: delays uniform from 0 to 1.2 times the time of one whole add.
+# The delay only decides where a kill lands, never the verdict: whatever it is
+# (even 0, or longer than the add on a loaded machine), an add either completes
+# (status 0, its id reported) or is killed (137), and the assertions (check
+# passes, reported ids listed) must hold in either case. How many adds were
+# killed or completed is printed for information only, never asserted.
 set -eu
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
