@@ -12,6 +12,9 @@
 LC_ALL=C
 export LC_ALL
 here=$(cd "$(dirname "$0")" && pwd)
+# The source tree, for cases that source a helper (tests/support/wait.sh).
+: "${DMPTK_SOURCE:=$(cd "$here/../.." && pwd)}"
+export DMPTK_SOURCE
 [ -n "${DMPTK_BIN:-}" ] && PATH="$DMPTK_BIN:$PATH" && export PATH
 # Sanitizer reports must be visible as a distinct exit status (the ctest environment
 # sets the same; these are for running the script by hand).
