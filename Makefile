@@ -9,7 +9,7 @@ PREFIX    ?= /usr/local
 DEPS      := cmake make g++ pkg-config libeigen3-dev libceres-dev liburdfdom-dev \
              googletest libgtest-dev libgmock-dev libbenchmark-dev mandoc man-db gnuplot-nox
 
-.PHONY: all deps release asan demo test bench install deb clean fuzz
+.PHONY: all deps release asan demo test test-loaded bench install deb clean fuzz
 
 all: release
 
@@ -43,6 +43,13 @@ demo: deps
 # The whole test suite, built with AddressSanitizer and UBSan.
 test: asan
 	cd $(ASAN) && ctest --output-on-failure -j $(JOBS)
+
+# The whole suite on a loaded machine (tests/loaded.sh): BUSY busy loops while
+# `make test` runs RUNS times in a row; per run the ctest summary and wall time.
+BUSY      ?= 4
+RUNS      ?= 3
+test-loaded:
+	BUSY=$(BUSY) RUNS=$(RUNS) JOBS=$(JOBS) ASAN=$(ASAN) sh tests/loaded.sh
 
 # Installs under PREFIX (default /usr/local): make install PREFIX=$HOME/.local
 install: release
