@@ -6,17 +6,14 @@
 #       SECONDS of wall-clock time without success it prints
 #       "wait_for: gave up after SECONDS s waiting for WHAT" on stderr and
 #       returns 1. The bound only decides how soon a broken run fails: make it
-#       generous (the tests use 60 s), so that no load can make a working run
-#       fail.
-#   rows_at_least FILE N
-#       FILE holds at least N complete (newline-terminated) lines that start
-#       with a digit: the rows of a roll-out log or of a table.
+#       generous (60 s in the pipeline tests, 30 s in a bad-input case), so
+#       that no load can make a working run fail.
 #   pid_gone PID
 #       no process PID is running: none has that pid, or it is a zombie (dead,
 #       waiting to be reaped by whichever parent it was given).
 #
 # Usage: . "$DMPTK_SOURCE/tests/support/wait.sh"
-#        wait_for 60 "two logged roll-outs" rows_at_least run.log 2
+#        wait_for 60 "the environment to block (file blocked)" test -e blocked || exit 1
 
 wait_for() {
   _wlimit=$1 _wwhat=$2
@@ -29,14 +26,6 @@ wait_for() {
     fi
     sleep 0.05
   done
-}
-
-rows_at_least() {
-  [ -f "$1" ] || return 1
-  # (grep counts a last line without its newline too: count newlines of the rows only)
-  _wrows=$(grep '^[0-9]' "$1" | wc -l)
-  if [ -n "$(tail -c 1 "$1")" ] && tail -n 1 "$1" | grep -q '^[0-9]'; then _wrows=$((_wrows - 1)); fi
-  [ "$_wrows" -ge "$2" ]
 }
 
 pid_gone() {
