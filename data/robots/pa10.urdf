@@ -15,37 +15,45 @@
   Barrett hand: the grasp point, where the ball sits, is 0.13 m past the
     flange (BH8 hand: palm about 0.08 m, ball held in the fingers' first
     phalanges; doc/design.md §7 gives 0.12-0.15 m).
-  Joint position limits: S1 +-177 deg, S2 +-91 deg, S3 +-174 deg,
-    E1 +-137 deg, E2 +-255 deg, W1 +-165 deg, W2 +-255 deg, as commonly quoted
-    from the PA-10 specification (we could not consult the catalogue itself).
-  Joint velocity limits: the catalogue values usually quoted are S1, S2
-    1 rad/s (57 deg/s); S3, E1 2 rad/s (114 deg/s); E2, W1, W2 2 pi rad/s
+  Joint position limits: S1 +-177 deg, S2 +-94 deg, S3 +-174 deg,
+    E1 +-137 deg, E2 +-255 deg, W1 +-165 deg, W2 +-255 deg. Two public
+    models of the PA-10 give these same values: AIST's Choreonoid sample
+    model share/model/PA10/PA10.body (jointRange) and the PA-10 ROS package
+    of the Control Systems Lab, NTUA (github.com/mlogoth/PA10,
+    pa10_description/urdf/pa10properties.xacro, "Real Values"). Until
+    2026-12-17 this file had S2 +-91 deg from memory; it now follows them.
+    The catalogue itself was not consulted.
+  Joint velocity limits: the NTUA package's "Real Values" are S1, S2
+    1 rad/s (57 deg/s); S3, E1, E2 2 rad/s (114 deg/s); W1, W2 2 pi rad/s
     (360 deg/s). With those, the hand of a straight arm reaches at most about
     1.1 + 1.4 = 2.5 m/s, but a 3.5 m throw from this mounting needs about
     5 m/s at release. We therefore raise S2 and E1, the two joints that throw,
     to 3.5 rad/s (a planned 3.5 m throw uses about 2.8 rad/s); the other
-    joints keep the catalogue values. This is a deliberate departure from the
-    real robot, needed for the paper's throwing targets, and documented in
-    throw-sim(1).
+    joints keep those values (E2 was 2 pi rad/s here until 2026-12-17). This
+    is a deliberate departure from the real robot, needed for the paper's
+    throwing targets, and documented in throw-sim(1).
   Dynamics (for the dynamic world; the kinematic world ignores them):
-    Link masses m1..m7 = 9.78, 8.41, 3.51, 4.31, 3.45, 1.46, 0.24 kg and the
-    torque limits 232, 232, 100, 100, 14.5, 14.5, 14.5 N m (S1..W2) are the
-    values given for the PA-10 7C in C. Bompos, P. Artemiadis,
+    Link masses m1..m7 = 9.78, 8.41, 3.51, 4.31, 3.45, 1.46, 0.24 kg. They
+    were first written from a recollection of C. Bompos, P. Artemiadis,
     A. Oikonomopoulos, K. Kyriakopoulos, "Modeling, full identification and
-    control of the Mitsubishi PA-10 robot arm", IEEE/ASME AIM 2007, as quoted
-    from memory while writing this file: the paper itself could not be
-    consulted here, so treat them as literature values to be checked. The
-    arm's total, 31.4 kg, is consistent with the catalogue's quoted robot
-    mass of about 35 kg with its base.
-    Checked on 2026-12-17 (issue 15): a search of the stored public web
-    pages, documentation, GitHub code and issue threads for the PA-10
-    catalogue, Bompos et al. 2007, Kennedy and Desai's PA-10 model, other
-    PA-10 identification papers and open-source PA-10 models (e.g.
-    OpenRAVE's mitsubishi-pa10.zae, which is referenced but not stored)
-    found no page that gives the PA-10's link masses or torque limits: a
-    page titled after Bompos et al. exists in the store, but only its first
-    lines, without the tables. So these masses and limits remain UNVERIFIED
-    recollections; nothing here was changed by the check.
+    control of the Mitsubishi PA-10 robot arm", IEEE/ASME AIM 2007, whose
+    text could not be consulted here. On 2026-12-17 they were checked
+    against AIST's Choreonoid PA10.body (mass of links J1..J7): it gives
+    9.78, 8.41, 3.52, 4.31, 3.45, 1.46, 0.24 kg, the same but for the third
+    link (3.52 against 3.51 kg, 0.3 %, kept at 3.51 so that the dynamic
+    database's tags stay valid; the effect on a throw is far below its
+    tracking error). That model's centres of mass are not usable here (they
+    are not in its links' frames: J3's lies 0.67 m from its joint) and its
+    inertias are placeholders (identity), so it confirms the masses only.
+    The arm's total, 31.16 kg, is consistent with the catalogue's quoted
+    robot mass of about 35 kg with its base.
+    Torque limits 232, 232, 100, 100, 14.5, 14.5, 14.5 N m (S1..W2) are the
+    same recollection of Bompos et al. and remain UNVERIFIED: searches of the
+    stored public web pages, documentation, code and issue threads for the
+    PA-10 catalogue, Bompos et al. 2007, Kennedy and Desai's PA-10 papers,
+    other identification papers and open-source PA-10 models (Choreonoid's
+    has no effort limits; the NTUA package writes 550 or 39 N m for every
+    joint and marks them "NOT THE ACTUAL VALUE") found none.
     Centres of mass and inertia tensors are ESTIMATES, not identified
     values: every link a solid cylinder along its own z axis, of the link's
     length and a radius of 0.10 m (shoulder housings), 0.07 m (upper arm),
@@ -128,7 +136,7 @@
   <joint name="s2" type="revolute">
     <parent link="s1_link"/><child link="s2_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-1.5882" upper="1.5882" velocity="3.5" effort="232"/>
+    <limit lower="-1.6406" upper="1.6406" velocity="3.5" effort="232"/>
     <dynamics damping="3" friction="4"/>
   </joint>
   <joint name="s3" type="revolute">
@@ -146,7 +154,7 @@
   <joint name="e2" type="revolute">
     <parent link="e1_link"/><child link="e2_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-4.4506" upper="4.4506" velocity="6.2832" effort="14.5"/>
+    <limit lower="-4.4506" upper="4.4506" velocity="2.0" effort="14.5"/>
     <dynamics damping="0.2" friction="0.5"/>
   </joint>
   <joint name="w1" type="revolute">

@@ -178,22 +178,22 @@ TEST(DynamicThrow, JointLimitsAreEnforcedAndReported) {
   tr.y.resize(n, 1);
   tr.yd.resize(n, 1);
   tr.ydd.resize(n, 1);
-  for (int i = 0; i < n; ++i) {  // minimum jerk from 0 to 2 rad (the limit is 1.5882)
+  for (int i = 0; i < n; ++i) {  // minimum jerk from 0 to 2.1 rad (the limit is 1.6406)
     const double u = tr.t[i], u3 = u * u * u;
-    tr.y(i, 0) = 2 * u3 * (10 - 15 * u + 6 * u * u);
-    tr.yd(i, 0) = 2 * 30 * u * u * (1 - u) * (1 - u);
-    tr.ydd(i, 0) = 2 * 60 * u * (1 - u) * (1 - 2 * u);
+    tr.y(i, 0) = 2.1 * u3 * (10 - 15 * u + 6 * u * u);
+    tr.yd(i, 0) = 2.1 * 30 * u * u * (1 - u) * (1 - u);
+    tr.ydd(i, 0) = 2.1 * 60 * u * (1 - u) * (1 - 2 * u);
   }
   tr.metadata = {{"release", "0.5"}};
   const DynamicThrowOutcome out = s.world.simulate(tr, s.options);
-  std::printf("beyond the limit: excess %.3g rad (commanded 0.412), tracking error %.3g rad\n",
+  std::printf("beyond the limit: excess %.3g rad (commanded 0.459), tracking error %.3g rad\n",
               out.outcome.limit_position, out.tracking_error);
   EXPECT_TRUE(out.left_limits);
   EXPECT_GT(out.outcome.limit_position, 0);
   EXPECT_LT(out.outcome.limit_position, 0.05);
-  EXPECT_GT(out.tracking_error, 0.35);  // the joint stayed near 1.59 while 2 was commanded
+  EXPECT_GT(out.tracking_error, 0.4);  // the joint stayed near 1.64 while 2.1 was commanded
   const ThrowOutcome kinematic = simulate_throw(s.chain, tr, s.options.world);
-  EXPECT_NEAR(kinematic.limit_position, 2 - 1.5882, 1e-9);
+  EXPECT_NEAR(kinematic.limit_position, 2.1 - 1.6406, 1e-9);
 }
 
 TEST(DynamicThrow, TheOutcomeRowAddsThreeColumnsToTheKinematicOnes) {
