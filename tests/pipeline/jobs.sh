@@ -28,6 +28,19 @@ for m in fd cmaes power; do
     else bad "$m: --jobs $jobs differs from --jobs 1"; fi
   done
 done
+# Reached in the middle of a CMA-ES generation with --jobs 8: the roll-outs begun beside the one
+# that reached it are not the run's (the result, the log and the counts are those of --jobs 1),
+# and a warning says which ran.
+for jobs in 1 8; do
+  power-learn --method cmaes --precision 0.03 --target x=2.55,y=0.27 --max-rollouts 60 \
+    --env "$noisy" --jobs $jobs --log early-$jobs.log -o early-$jobs.dmp < start.dmp 2> early-$jobs.err
+done
+last=$(grep -c '^[0-9]' early-1.log)
+if cmp -s early-1.dmp early-8.dmp && cmp -s early-1.log early-8.log && grep -q 'reached="*1' early-1.dmp \
+   && ! grep -q 'neither counted' early-1.err \
+   && grep -q "begun beside roll-out $last that ended the run, ran but .* neither counted nor logged" early-8.err
+then ok "cmaes reached at roll-out $last mid-generation: --jobs 8 the bytes of --jobs 1, and says what it discarded"
+else bad "cmaes reached mid-generation with --jobs 8"; cat early-1.err early-8.err; fi
 # The noise is there: another seed is another run.
 cmaes --env 'throw-sim --repeatability 0.002 --seed 6' --jobs 2 --log other.log -o other.dmp
 if ! cmp -s cmaes-1.log other.log; then ok "another seed gives another log"; else bad "the seed changes nothing"; fi

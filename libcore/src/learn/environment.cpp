@@ -379,6 +379,7 @@ EnvironmentPool::EnvironmentPool(const EnvironmentEvaluation::Options& options, 
                 std::to_string(max_jobs));
   for (int i = 0; i < jobs; ++i)
     copies_.push_back(std::make_unique<EnvironmentEvaluation>(options));
+  warn_ = options.warn;
 }
 
 void EnvironmentPool::check_columns(const std::vector<std::string>& columns, std::size_t copy,
@@ -401,17 +402,10 @@ Eigen::VectorXd EnvironmentPool::evaluate(const Movement& movement) {
 void EnvironmentPool::evaluate_batch(const std::vector<Movement>& movements, const Take& take) {
   if (copies_.size() == 1 || movements.size() <= 1)
     return Evaluation::evaluate_batch(movements, take);
-  // The trajectories first, in order and in this thread (the learner integrates them); one that
-  // cannot be made is the error once take() has had those before it.
-  std::vector<Table> tables;
-  tables.reserve(movements.size());
-  std::exception_ptr table_error;
-  try {
-    for (const Movement& movement : movements) tables.push_back(movement.trajectory());
-  } catch (...) {
-    table_error = std::current_exception();
-  }
-  const std::size_t n = tables.size();
+  // The trajectories are made in order in this thread (the learner integrates them), while the
+  // copies already roll out those made: copy k starts as soon as table k exists, not after the
+  // whole batch's. One that cannot be made is the error once take() has had those before it.
+  const std::size_t n = movements.size();
   struct Done {
     Eigen::VectorXd outcome;
     std::vector<std::string> columns;
@@ -419,19 +413,21 @@ void EnvironmentPool::evaluate_batch(const std::vector<Movement>& movements, con
     std::exception_ptr error;
     bool finished = false;
   };
+  std::vector<Table> tables(n);
   std::vector<Done> done(n);
   std::mutex mutex;
-  std::condition_variable finished;
+  std::condition_variable finished, made_one;
   // Roll-outs are handed out in order; after a failure, or once take() wants no more, none is
-  // begun (those begun are finished).
-  std::size_t next = 0;
+  // begun (those begun are finished). `made` tables exist; `last` is how many there will be.
+  std::size_t next = 0, made = 0, last = n;
   bool stop = false;
   const auto work = [&](std::size_t copy) {
     for (;;) {
       std::size_t i;
       {
-        const std::lock_guard lock(mutex);
-        if (stop || next >= n) return;
+        std::unique_lock lock(mutex);
+        made_one.wait(lock, [&] { return stop || next >= last || next < made; });
+        if (stop || next >= last) return;
         i = next++;
       }
       Done d;
@@ -457,12 +453,36 @@ void EnvironmentPool::evaluate_batch(const std::vector<Movement>& movements, con
       const std::lock_guard lock(mutex);
       stop = true;
     }
+    made_one.notify_all();
     threads.clear();  // (joined)
   };
+  std::exception_ptr table_error;
   try {
     for (std::size_t copy = 0; copy < std::min(copies_.size(), n); ++copy)
       threads.emplace_back(work, copy);
     for (std::size_t i = 0; i < n; ++i) {
+      Table table;
+      try {
+        table = movements[i].trajectory();
+      } catch (...) {
+        table_error = std::current_exception();
+        {
+          const std::lock_guard lock(mutex);
+          last = i;
+        }
+        made_one.notify_all();
+        break;
+      }
+      {
+        const std::lock_guard lock(mutex);
+        if (stop) break;  // a copy failed: its error is taken below, in order
+        tables[i] = std::move(table);
+        made = i + 1;
+      }
+      made_one.notify_all();
+    }
+    const std::size_t count = table_error ? last : n;
+    for (std::size_t i = 0; i < count; ++i) {
       Done d;
       {
         std::unique_lock lock(mutex);
@@ -473,6 +493,16 @@ void EnvironmentPool::evaluate_batch(const std::vector<Movement>& movements, con
       check_columns(d.columns, d.copy, movements[i].number);
       if (!take(std::move(d.outcome))) {
         halt();
+        // Those begun beside it ran to their end; they are not the run's, so that its result
+        // and log are those of --jobs 1 (roll-outs are assigned to numbers, not to copies).
+        if (const std::size_t extra = next - (i + 1); extra > 0 && warn_) {
+          std::string which = std::to_string(movements[i + 1].number);
+          if (extra > 1) which += "-" + std::to_string(movements[next - 1].number);
+          warn_(std::string(extra > 1 ? "roll-outs " : "roll-out ") + which +
+                ", begun beside roll-out " + std::to_string(movements[i].number) +
+                " that ended the run, ran but " + (extra > 1 ? "are" : "is") +
+                " neither counted nor logged (the result is that of --jobs 1)");
+        }
         return;
       }
     }

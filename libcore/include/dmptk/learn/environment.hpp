@@ -114,7 +114,9 @@ class EnvironmentEvaluation final : public Evaluation {
 // batch's roll-outs go to whichever copy is free, concurrently, and its outcomes come back in
 // the batch's order; when the environment's answer depends only on the table it reads (its
 // rollout metadata included), as throw-sim's, cup-sim's and track-ball's do, they are those
-// of one copy making them one by one. The copies must answer with the same columns.
+// of one copy making them one by one. The copies must answer with the same columns. When take()
+// ends the batch, the roll-outs already begun on other copies are finished but not given to it
+// (warn says so): the result never depends on the number of copies.
 class EnvironmentPool final : public Evaluation {
  public:
   static constexpr int max_jobs = 64;
@@ -133,6 +135,7 @@ class EnvironmentPool final : public Evaluation {
   void check_columns(const std::vector<std::string>& columns, std::size_t copy, long number);
   std::vector<std::unique_ptr<EnvironmentEvaluation>> copies_;
   std::vector<std::string> columns_;
+  std::function<void(const std::string&)> warn_;  // the copies' (roll-outs run but not taken)
 };
 
 }  // namespace dmptk
