@@ -42,7 +42,8 @@ ball's speed relative to the cup at the end).
       --render FILE        also draw the swings into the PNG file FILE: one
                            row of frames per trajectory (at most 16), evenly
                            spaced over it; the cup (the 2-D profile turned
-                           about its axis), the ball, the string drawn straight
+                           about its axis; mujoco: its capsules), the ball,
+                           the string drawn straight
       --frames N           frames per swing, 1 to 64 (default 6)
       --frame-size WxH     pixels of one frame (default 320x240)
       --view AZ,EL[,D,X,Y,Z]
@@ -50,7 +51,6 @@ ball's speed relative to the cup at the end).
                            (default 90, -8: facing the plane of the swing),
                            placed to show everything; with D, X, Y, Z: at
                            distance D m from the point (X,Y,Z) it looks at
-                           (kinematic world only)
 Physics:
       --physics WORLD      kinematic (default): the 2-D model; mujoco:
                            a 3-D cup of capsules and a ball on a string
@@ -203,8 +203,6 @@ int main(int argc, char** argv) {
     }
     if (!render.path.empty() && !trace_path.empty() && cli::same_file(render.path, trace_path))
       throw_usage("--render and --trace name the same file");
-    if (mujoco && (!render.path.empty() || render.framing))
-      throw_usage("--render goes with --physics kinematic (the 3-D cup is not drawn yet)");
     dynamic.cup.rope = world.rope;
     std::optional<MujocoCup> cup;
     if (mujoco) cup.emplace(dynamic);  // before any output: a bad model leaves no file
@@ -212,6 +210,7 @@ int main(int argc, char** argv) {
     render.open(output);
     Output out = Output::open(output);
     std::vector<std::vector<CupSample>> rollouts;
+    std::vector<std::vector<MujocoCupSample>> rollouts3;
     std::optional<Output> trace_out;
     if (!trace_path.empty()) trace_out.emplace(Output::open(trace_path));
     std::vector<std::string> columns = cup_outcome_columns();
@@ -224,7 +223,7 @@ int main(int argc, char** argv) {
       std::vector<double> row;
       Table tr;
       path.clear();
-      if (render.out && rollouts.size() == cli::max_rendered_rollouts)
+      if (render.out && count == cli::max_rendered_rollouts)
         throw_data(table->origin, "--render draws at most 16 roll-outs (one row each)");
       path3.clear();
       cli::at(table->origin, [&] {
@@ -233,10 +232,12 @@ int main(int argc, char** argv) {
                            cz = table->require_column("z");
         const auto t = table->data.col(ct), x = table->data.col(cx), z = table->data.col(cz);
         if (!mujoco) {
-          row = cup_outcome_row(simulate_cup(t, x, z, world, trace_out || render.out ? &path : nullptr));
+          row = cup_outcome_row(
+              simulate_cup(t, x, z, world, trace_out || render.out ? &path : nullptr));
           return;
         }
-        const MujocoCupOutcome o = cup->simulate(t, x, z, trace_out ? &path3 : nullptr);
+        const MujocoCupOutcome o =
+            cup->simulate(t, x, z, trace_out || render.out ? &path3 : nullptr);
         row = cup_outcome_row(o.outcome);
         row.insert(row.end(), {o.tracking_error, o.force_limited, o.stretch, o.end_speed});
       });
@@ -259,11 +260,14 @@ int main(int argc, char** argv) {
         }
         cli::at(table->origin, [&] { write_table(*trace_out, tr); });
       }
-      if (render.out) rollouts.push_back(path);
+      if (render.out && mujoco) rollouts3.push_back(path3);
+      if (render.out && !mujoco) rollouts.push_back(path);
       ++count;
     }
     if (count == 0) throw_data(in.name(), "no trajectory table in the input");
-    if (render.out) render.commit(cup_picture(world, rollouts, render.picture));
+    if (render.out)
+      render.commit(mujoco ? cup_picture(dynamic, rollouts3, render.picture)
+                           : cup_picture(world, rollouts, render.picture));
     if (trace_out) trace_out->commit();
     rows.finish();
     out.commit();

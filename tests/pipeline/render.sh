@@ -2,9 +2,9 @@
 # throw-sim --render and cup-sim --render as a user runs them: the outcome rows
 # are those of a run without --render, the PNG's signature and IHDR size are
 # those of the strip (frames side by side in a 2-pixel border), the same run
-# gives the same bytes, for both physics and the cup. (The pixels are checked
-# in tests/unit/render_test.cpp and png_test.cpp, decoded by libpng.) Skipped,
-# exit 77, only when no OpenGL context can be made.
+# gives the same bytes, for both physics of the throw and of the cup. (The
+# pixels are checked in tests/unit/render_test.cpp and png_test.cpp, decoded
+# by libpng.) Skipped, exit 77, only when no OpenGL context can be made.
 set -eu
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
@@ -54,5 +54,19 @@ cup-sim --plan short | cup-sim --render c.png --frames 5 --frame-size 24x32 > c.
 cup-sim --plan short | cup-sim > plain.out
 cmp plain.out c.out || { echo "FAIL: --render changed the cup's outcome rows"; fail=1; }
 check_png c.png $((2 + 5 * 26)) $((2 + 34))
+
+# The 3-D MuJoCo cup: both demonstrations, two rows; the same rows as without
+# --render, the same bytes twice, not the 2-D cup's picture.
+{ cup-sim --physics mujoco --plan short; cup-sim --physics mujoco --plan long; } > swings.csv
+cup-sim --physics mujoco swings.csv > plain.out
+cup-sim --physics mujoco --render d.png --frames 3 --frame-size 24x32 swings.csv > d.out
+cmp plain.out d.out || { echo "FAIL: --render changed the 3-D cup's outcome rows"; fail=1; }
+cup-sim --physics mujoco --render e.png --frames 3 --frame-size 24x32 swings.csv > /dev/null
+cmp d.png e.png || { echo "FAIL: the same 3-D cup drawn twice differs"; fail=1; }
+check_png d.png $((2 + 3 * 26)) $((2 + 2 * 34))
+cup-sim --plan short | cup-sim --render c3.png --frames 3 --frame-size 24x32 > /dev/null
+cup-sim --physics mujoco --plan short | cup-sim --physics mujoco --render d3.png --frames 3 \
+  --frame-size 24x32 > /dev/null
+cmp -s c3.png d3.png && { echo "FAIL: the 2-D and the 3-D cup give the same picture"; fail=1; }
 [ $fail = 0 ] && echo "render: ok"
 exit $fail

@@ -301,3 +301,48 @@ TEST(Pictures, TheCupStripShowsTheBallOnItsTrace) {
   }
   EXPECT_GE(checked, 2);
 }
+
+// The 3-D cup's strip: the ball of the MuJoCo roll-out in each frame where the
+// projection of its traced position at that frame's time says (closed form, as above).
+TEST(Pictures, TheMujocoCupStripShowsTheSimulatedBall) {
+  MujocoCupWorld world;
+  MujocoCup cup(world);
+  const Trajectory swing = cup_stroke(CupStroke{});
+  std::vector<MujocoCupSample> trace;
+  cup.simulate(swing.t, swing.y.col(0), swing.y.col(1), &trace);
+  ASSERT_GT(trace.size(), 10u);
+  PictureOptions o;
+  o.frames = 6;
+  o.width = 640;
+  o.height = 480;
+  o.path = false;
+  o.camera = ViewCamera{Eigen::Vector3d(0, 0, 0), 1.6, 90, 0};
+  RgbImage strip;
+  try {
+    strip = cup_picture(world, {trace}, o);
+  } catch (const RenderUnavailable& e) {
+    GTEST_SKIP() << e.what();
+  }
+  ASSERT_EQ(strip.width, 2 + 6 * 642);
+  ASSERT_EQ(strip.height, 2 + 482);
+  const std::vector<double> times = frame_times(trace.front().t, trace.back().t, 6);
+  int checked = 0;
+  for (int k = 0; k < 6; ++k) {
+    std::size_t i = 1;
+    while (i + 1 < trace.size() && trace[i].t < times[k]) ++i;
+    const double u = (times[k] - trace[i - 1].t) / (trace[i].t - trace[i - 1].t);
+    const Eigen::Vector3d b = (1 - u) * trace[i - 1].ball + u * trace[i].ball;
+    int n = 0;
+    const auto seen = red_centroid(strip, 2 + k * 642, 2, 640, 480, &n);
+    // Inside the cup, or behind the string, the ball is partly hidden and its centroid moves.
+    if (!seen || n < 150) continue;  // (a full ball: about 250 pixels)
+    const Eigen::Vector2d expected = project(*o.camera, 45, 640, 480, b);
+    EXPECT_LT((*seen - expected).norm(), 1.0) << "frame " << k << ": seen (" << seen->transpose()
+                                              << "), projected (" << expected.transpose() << ")";
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+  // The same roll-out drawn again, by a renderer of its own, gives the same bytes.
+  const RgbImage again = cup_picture(world, {trace}, o);
+  EXPECT_TRUE(again.pixels == strip.pixels);
+}

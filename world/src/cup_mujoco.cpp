@@ -67,7 +67,7 @@ void check(const MujocoCupWorld& w) {
 
 }  // namespace
 
-std::string cup_mjcf(const MujocoCupWorld& w) {
+std::string cup_mjcf(const MujocoCupWorld& w, bool picture) {
   check(w);
   const CupWorld& c = w.cup;
   std::ostringstream o;
@@ -75,8 +75,20 @@ std::string cup_mjcf(const MujocoCupWorld& w) {
     << "  <option timestep=\"" << num(w.timestep) << "\" gravity=\"0 0 " << num(-c.gravity)
     << "\" integrator=\"Euler\"/>\n"
     << "  <default>\n    <geom density=\"" << num(w.density) << "\" solref=\""
-    << num(w.contact_time_constant) << " 1\"/>\n  </default>\n"
-    << "  <worldbody>\n    <body name=\"cup\">\n"
+    << num(w.contact_time_constant) << " 1\"";
+  if (picture) o << " contype=\"0\" conaffinity=\"0\" rgba=\"0.2 0.45 0.75 1\"";
+  o << "/>\n  </default>\n";
+  if (picture)
+    o << "  <visual>\n    <headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.5 0.5 0.5\"/>\n"
+      << "  </visual>\n  <asset>\n"
+      << "    <texture name=\"wall\" type=\"2d\" builtin=\"checker\" rgb1=\"0.8 0.82 0.85\""
+      << " rgb2=\"0.68 0.7 0.75\" width=\"64\" height=\"64\"/>\n"
+      << "    <material name=\"wall\" texture=\"wall\" texrepeat=\"30 30\"/>\n  </asset>\n";
+  o << "  <worldbody>\n";
+  if (picture)
+    o << "    <geom name=\"backdrop\" type=\"plane\" pos=\"0 1 0\" zaxis=\"0 -1 0\""
+      << " size=\"3 3 0.1\" material=\"wall\" rgba=\"1 1 1 1\"/>\n";
+  o << "    <body name=\"cup\">\n"
     << "      <joint name=\"cup_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
     << "      <joint name=\"cup_z\" type=\"slide\" axis=\"0 0 1\"/>\n";
   auto capsule = [&](const char* part, int k, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -97,9 +109,11 @@ std::string cup_mjcf(const MujocoCupWorld& w) {
   o << "      <site name=\"anchor\" pos=\"0 0 " << num(-c.anchor_depth) << "\" size=\"0.005\"/>\n"
     << "    </body>\n"
     << "    <body name=\"ball\">\n      <freejoint name=\"ball\"/>\n"
-    << "      <geom name=\"ball\" type=\"sphere\" size=\"" << num(c.ball_radius) << "\"/>\n"
-    << "      <site name=\"ball\" size=\"0.005\"/>\n    </body>\n  </worldbody>\n"
-    << "  <tendon>\n    <spatial name=\"string\" limited=\"true\" range=\"0 " << num(c.rope)
+    << "      <geom name=\"ball\" type=\"sphere\" size=\"" << num(c.ball_radius) << "\""
+    << (picture ? " rgba=\"0.9 0.1 0.05 1\"" : "") << "/>\n"
+    << "      <site name=\"ball\" size=\"0.005\"/>\n    </body>\n  </worldbody>\n";
+  if (picture) return o.str() + "</mujoco>\n";
+  o << "  <tendon>\n    <spatial name=\"string\" limited=\"true\" range=\"0 " << num(c.rope)
     << "\" solreflimit=\"" << num(w.string_time_constant) << " 1\" width=\"0.002\">\n"
     << "      <site site=\"anchor\"/>\n      <site site=\"ball\"/>\n    </spatial>\n"
     << "  </tendon>\n  <actuator>\n";

@@ -45,6 +45,10 @@ ThrowSample mix_throw(const ThrowSample& a, const ThrowSample& b, double u) {
 CupSample mix_cup(const CupSample& a, const CupSample& b, double u) {
   return {(1 - u) * a.t + u * b.t, (1 - u) * a.cup + u * b.cup, (1 - u) * a.ball + u * b.ball};
 }
+MujocoCupSample mix_cup3(const MujocoCupSample& a, const MujocoCupSample& b, double u) {
+  return {(1 - u) * a.t + u * b.t, (1 - u) * a.cup + u * b.cup, (1 - u) * a.ball + u * b.ball,
+          (1 - u) * a.ball_velocity + u * b.ball_velocity};
+}
 
 // Dots every 1/40 of the roll-out's span along the ball's path up to t.
 template <class Sample, class Mix, class Ball>
@@ -55,6 +59,17 @@ void add_path(Overlay& overlay, const std::vector<Sample>& samples, double t, do
   for (int k = 0; k <= 40 && t0 + k * span / 40 <= t + 1e-12; ++k)
     overlay.spheres.push_back(
         {ball(at_time(samples, t0 + k * span / 40, mix)), radius, path_colour});
+}
+
+// The corners of the cup's outline (rim centre `cup`) and of the ball, for fit_camera.
+void add_cup_extent(std::vector<Eigen::Vector3d>& points, const CupWorld& w,
+                    const Eigen::Vector3d& cup, const Eigen::Vector3d& ball) {
+  const double reach = w.rim_half_width + w.wall_radius;
+  for (const double dx : {-reach, reach})
+    for (const double dz : {w.wall_radius, -w.bottom_depth - w.wall_radius})
+      points.push_back(cup + Eigen::Vector3d(dx, 0, dz));
+  for (const double d : {-w.ball_radius, w.ball_radius})
+    points.push_back(ball + Eigen::Vector3d(d, 0, d));
 }
 
 template <class Sample>
@@ -225,15 +240,8 @@ RgbImage cup_picture(const CupWorld& world, const std::vector<std::vector<CupSam
     camera = *o.camera;
   } else {
     std::vector<Eigen::Vector3d> points;
-    const double reach = world.rim_half_width + world.wall_radius;
     for (const auto& r : rollouts)
-      for (const CupSample& s : r) {
-        for (const double dx : {-reach, reach})
-          for (const double dz : {world.wall_radius, -world.bottom_depth - world.wall_radius})
-            points.push_back(to3(s.cup) + Eigen::Vector3d(dx, 0, dz));
-        for (const double d : {-world.ball_radius, world.ball_radius})
-          points.push_back(to3(s.ball) + Eigen::Vector3d(d, 0, d));
-      }
+      for (const CupSample& s : r) add_cup_extent(points, world, to3(s.cup), to3(s.ball));
     camera = fit_camera(points, o.azimuth.value_or(90), o.elevation.value_or(-8), renderer.fovy(),
                         static_cast<double>(o.width) / o.height);
   }
@@ -251,6 +259,50 @@ RgbImage cup_picture(const CupWorld& world, const std::vector<std::vector<CupSam
       if (o.path)
         add_path(overlay, rollouts[i], s.t, 0.3 * world.ball_radius, mix_cup,
                  [&](const CupSample& x) { return to3(x.ball); });
+      images.push_back(renderer.render(q, camera, overlay));
+    }
+  return tile(images, o.frames);
+}
+
+RgbImage cup_picture(const MujocoCupWorld& world,
+                     const std::vector<std::vector<MujocoCupSample>>& rollouts,
+                     const PictureOptions& o) {
+  check(o);
+  check_rollouts(rollouts);
+  const CupWorld& c = world.cup;
+  SceneRenderer renderer(cup_mjcf(world, true), o.width, o.height);
+  const int cx = renderer.qpos_address("cup_x"), cz = renderer.qpos_address("cup_z"),
+            ball = renderer.qpos_address("ball");
+  std::vector<std::vector<MujocoCupSample>> frames;
+  for (const auto& r : rollouts) {
+    frames.emplace_back();
+    for (const double t : frame_times(r.front().t, r.back().t, o.frames))
+      frames.back().push_back(at_time(r, t, mix_cup3));
+  }
+  ViewCamera camera;
+  if (o.camera) {
+    camera = *o.camera;
+  } else {
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& r : rollouts)
+      for (const MujocoCupSample& s : r) add_cup_extent(points, c, s.cup, s.ball);
+    camera = fit_camera(points, o.azimuth.value_or(90), o.elevation.value_or(-8), renderer.fovy(),
+                        static_cast<double>(o.width) / o.height);
+  }
+  std::vector<RgbImage> images;
+  for (std::size_t i = 0; i < rollouts.size(); ++i)
+    for (const MujocoCupSample& s : frames[i]) {
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(renderer.nq());
+      q[cx] = s.cup.x();
+      q[cz] = s.cup.z();
+      q.segment<3>(ball) = s.ball;
+      q[ball + 3] = 1;  // the ball's orientation: the identity quaternion (a plain sphere)
+      Overlay overlay;
+      const Eigen::Vector3d anchor = s.cup - Eigen::Vector3d(0, 0, c.anchor_depth);
+      overlay.segments.push_back({anchor, s.ball, 0.0015, {0.15f, 0.15f, 0.15f, 1.0f}});
+      if (o.path)
+        add_path(overlay, rollouts[i], s.t, 0.3 * c.ball_radius, mix_cup3,
+                 [](const MujocoCupSample& x) { return x.ball; });
       images.push_back(renderer.render(q, camera, overlay));
     }
   return tile(images, o.frames);

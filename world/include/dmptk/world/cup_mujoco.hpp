@@ -62,9 +62,12 @@ struct MujocoCupSample {
 
 // The model's MJCF text: bodies "cup" (joints "cup_x", "cup_z", motors "x",
 // "z") and "ball" (free joint "ball"), sites "anchor" and "ball", tendon
-// "string". Also for a renderer. Throws Error (usage) on a non-positive rope,
-// radius, density, force limit, time constant or timestep, or fewer than 6 segments.
-std::string cup_mjcf(const MujocoCupWorld& world);
+// "string". Throws Error (usage) on a non-positive rope, radius, density, force
+// limit, time constant or timestep, or fewer than 6 segments. With `picture`, the
+// same bodies, joints and geoms for a renderer (pictures.hpp): coloured (cup
+// blue, ball red), no collisions, a light and a checkered backdrop at y = 1,
+// and no tendon (a picture draws the string itself, straight, as it is here).
+std::string cup_mjcf(const MujocoCupWorld& world, bool picture = false);
 
 class MujocoCup {
  public:

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "dmptk/world/cup.hpp"
+#include "dmptk/world/cup_mujoco.hpp"
 #include "dmptk/world/kinematics.hpp"
 #include "dmptk/world/mjcf.hpp"
 #include "dmptk/world/render.hpp"
@@ -47,6 +48,15 @@ RgbImage throw_picture(const Chain& chain, const MjcfOptions& model,
 // about its axis), the ball and the string, in the vertical plane y = 0.
 std::string cup_mjcf(const CupWorld& world);
 RgbImage cup_picture(const CupWorld& world, const std::vector<std::vector<CupSample>>& rollouts,
+                     const PictureOptions& options);
+
+// The 3-D MuJoCo cup (cup_mjcf's picture model): the cup at each sample's rim
+// centre, the ball where it was, the string straight from the anchor under the
+// cup's bottom to the ball's centre (the tendon, limited but never wrapped, is
+// that segment). The default camera faces the plane of the swing (azimuth 90,
+// elevation -8), fitted to the cup and the ball over the whole roll-out.
+RgbImage cup_picture(const MujocoCupWorld& world,
+                     const std::vector<std::vector<MujocoCupSample>>& rollouts,
                      const PictureOptions& options);
 
 }  // namespace dmptk
