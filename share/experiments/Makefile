@@ -5,7 +5,7 @@
 #   make -C share/experiments all -j2      every figure and results/summary.md
 #   make -C share/experiments fig4         one figure (its CSV tables and PNG)
 #   make -C share/experiments clean        remove the results
-#   make -C share/experiments dynamic -j2  the throwing figures in the dynamic world
+#   make -C share/experiments dynamic -j2  the figures in the dynamic world
 #   make -C share/experiments fig4-dynamic one of them
 #
 # Two worlds (README.md, "Two worlds"): the kinematic one (throw-sim, the
@@ -13,8 +13,11 @@
 # RESULTS, and the dynamic one (throw-sim --physics mujoco, the PA-10's
 # torque-limited dynamics in MuJoCo; data/throw-db-dynamic), whose tables
 # of Figs. 2, 3, 4, 8 and growth are in RESULTS/dynamic (targets fig2-dynamic
-# ...; `dynamic` makes them all). The cup figures (5, 6, 10) have one world,
-# cup-sim's. `all` makes both worlds and summary.md, a table per world.
+# ...; `dynamic` makes them all). The cup figures (5, 6, 10) too: the 2-D
+# cup-sim and data/cup-db in RESULTS, the 3-D MuJoCo cup (cup-sim --physics
+# mujoco, data/cup-db-dynamic) in RESULTS/dynamic (fig5-dynamic,
+# fig6-dynamic, fig10-dynamic). `all` makes both worlds and summary.md, a
+# table per world.
 #
 # Variables (paths relative to share/experiments):
 #   BIN      the directory of the dmptk tools (dmp-fit, dmp-run, dmp-db,
@@ -69,6 +72,10 @@ PNGS := $(FIGS:%=$(R)/%.png)
 MDS  := $(R)/fig2.md $(R)/fig3.md $(R)/fig4.md $(R)/fig5.md $(R)/fig8.md $(R)/fig10.md $(R)/growth.md
 DPNGS := $(DFIGS:%=$(D)/%.png)
 DMDS := $(DFIGS:%=$(D)/%.md)
+# The 3-D cup's figures in the dynamic world (Fig. 6 is made by fig5's run).
+DCUPS := fig5 fig6 fig10
+DPNGS += $(DCUPS:%=$(D)/%.png)
+DMDS += $(D)/fig5.md $(D)/fig10.md
 tools = $(addprefix $(bin)/,$(1))
 run   = mkdir -p $(R) && sh $(here)/$(1) $(bin) $(R) $(data)
 # An experiment of independent runs (lib.sh's experiment): on BACKEND.
@@ -84,13 +91,14 @@ dsweep = $(if $(filter local,$(BACKEND)),$(call drun,$(1)),mkdir -p $(D) && \
         "WORLD=dynamic sh $(call dexp,$(1)) gather" env WORLD=dynamic sh $(call dexp,$(1)) shard)
 plot  = $(GNUPLOT) -e "results='$(R)'; out='$@'; here='$(here)'" $(here)/$(1)
 
-.PHONY: all $(FIGS) $(DFIGS:%=%-dynamic) kinematic dynamic summary clean plot-deps cup-mujoco
+.PHONY: all $(FIGS) $(DFIGS:%=%-dynamic) $(DCUPS:%=%-dynamic) kinematic dynamic summary clean plot-deps cup-mujoco
 .DELETE_ON_ERROR:
 
 all: summary
 summary: $(R)/summary.md
 $(FIGS): %: $(R)/%.png
 $(DFIGS:%=%-dynamic): %-dynamic: $(D)/%.png
+$(DCUPS:%=%-dynamic): %-dynamic: $(D)/%.png
 kinematic: $(PNGS) $(MDS)
 dynamic: $(DPNGS) $(DMDS)
 
@@ -128,6 +136,13 @@ $(D)/fig8.csv $(D)/fig8-runs.csv $(D)/fig8.md &: fig8.sh lib.sh $(call tools,man
 	$(call dsweep,fig8.sh)
 $(D)/growth.csv $(D)/growth-test.csv $(D)/growth.md &: growth.sh lib.sh $(call tools,dmp-db dmp-generalize dmp-run manifold-learn throw-sim) $(data)/throw-db-dynamic/index.csv
 	$(call drun,growth.sh)
+# The 3-D MuJoCo cup's Figs. 5, 6 and 10.
+$(D)/fig5.csv $(D)/fig6.csv $(D)/fig5.md &: cup.sh lib.sh $(call tools,manifold-learn dmp-run cup-sim) $(data)/cup-db-dynamic/index.csv
+	$(call drun,cup.sh)
+$(D)/fig10.csv $(D)/fig10-mean.csv $(D)/fig10.md &: fig10.sh lib.sh $(call tools,manifold-learn cup-sim) $(data)/cup-db-dynamic/index.csv
+	$(call dsweep,fig10.sh)
+$(D)/fig6.png: fig6.gp term.gp $(D)/fig6.csv | plot-deps
+	$(GNUPLOT) -e "results='$(D)'; out='$@'; here='$(here)'" $(here)/fig6.gp
 
 # The plots (of either world: a plot reads the tables next to it).
 $(D)/%.png: %.gp term.gp $(D)/%.md | plot-deps

@@ -6,7 +6,11 @@ g = results.'/fig10-mean.csv'
 sel(r, e, v) = ($1 == r && strcol(2) eq "secant" && $3 == e) ? v : NaN
 selm(r, v) = ($1 == r && strcol(2) eq "secant") ? v : NaN
 starts = "0.2 0.4 0.6 0.8"
-set multiplot layout 1,2 title "Fig. 10: ball in a cup, 4 experiments (starts s_0 = 0.2, 0.4, 0.6, 0.8; cup-sim has no noise), manifold-learn --method secant"
+# The dynamic world (results in .../dynamic): the 3-D MuJoCo cup.
+dynamic = strstrt(results, "/dynamic") > 0 && strstrt(results, "/dynamic") == strlen(results) - 7
+sim = dynamic ? "cup-sim --physics mujoco" : "cup-sim"
+db = dynamic ? "cup-db-dynamic" : "cup-db"
+set multiplot layout 1,2 title "Fig. 10: ball in a cup, 4 experiments (starts s_0 = 0.2, 0.4, 0.6, 0.8; ".sim." has no noise), manifold-learn --method secant"
 set xlabel "roll-outs"
 set ylabel "|miss| (m)"
 set yrange [0:*]

@@ -6,7 +6,11 @@ titles = "'a) demonstration 1, too short' 'b) demonstration 2, too long' 'c) lea
 snap = 40      # rows between snapshots: 40 x 5 ms = 0.2 s
 array tend[3]  # each swing's last time (before the ranges are set: stats honours them)
 do for [s = 0:2] { stats f index s using 2 nooutput; tend[s + 1] = STATS_max }
-set multiplot layout 1,3 title "Fig. 5: ball in a cup (cup-sim --trace, 0.37 m string): cup and string every 0.2 s, paths of the cup's rim centre and of the ball, final ball position in yellow"
+# The dynamic world (results in .../dynamic): the 3-D MuJoCo cup.
+dynamic = strstrt(results, "/dynamic") > 0 && strstrt(results, "/dynamic") == strlen(results) - 7
+sim = dynamic ? "cup-sim --physics mujoco" : "cup-sim"
+db = dynamic ? "cup-db-dynamic" : "cup-db"
+set multiplot layout 1,3 title "Fig. 5: ball in a cup (".sim." --trace, 0.37 m string): cup and string every 0.2 s, paths of the cup's rim centre and of the ball, final ball position in yellow"
 set size ratio -1
 set xrange [-0.55:0.65]
 set yrange [-0.55:0.62]

@@ -6,7 +6,11 @@ f = results.'/fig6.csv'
 names = "'demonstration 1 (short)' 'demonstration 2 (long)' 'learned, 0.37 m string' 'learned, 0.35 m string'"
 colors = "#1f77b4 #d62728 #2ca02c #9467bd"
 dashes = "1 1 1 2"
-set multiplot layout 1,3 title "Fig. 6: demonstrated and learned trajectories of the cup (data/cup-db and manifold-learn)"
+# The dynamic world (results in .../dynamic): the 3-D MuJoCo cup.
+dynamic = strstrt(results, "/dynamic") > 0 && strstrt(results, "/dynamic") == strlen(results) - 7
+sim = dynamic ? "cup-sim --physics mujoco" : "cup-sim"
+db = dynamic ? "cup-db-dynamic" : "cup-db"
+set multiplot layout 1,3 title "Fig. 6: demonstrated and learned trajectories of the cup (data/".db." and manifold-learn)"
 set key bottom right
 set xlabel "t (s)"
 set title "x(t)"

@@ -13,11 +13,18 @@
 # data/throw-db-dynamic, tagged with where its examples land there) and
 # $throw_sim the environment command (throw-sim, or throw-sim --physics
 # mujoco); a script writes `$throw_sim`, unquoted, where it throws.
+# Likewise $cup_db (data/cup-db, or data/cup-db-dynamic: the 3-D MuJoCo cup's
+# demonstrations, tagged with the miss each reaches there) and $cup_sim
+# (cup-sim, or cup-sim --physics mujoco); cup_query S gives the query a
+# fraction S of the way from the short demonstration to the long one.
 setup() {
   bin=$1 results=$2 data=$3
   case ${WORLD:-kinematic} in
-    kinematic) throw_db=throw-db throw_sim=throw-sim ;;
-    dynamic) throw_db=throw-db-dynamic throw_sim="throw-sim --physics mujoco" ;;
+    kinematic) throw_db=throw-db throw_sim=throw-sim cup_db=cup-db cup_sim=cup-sim ;;
+    dynamic)
+      throw_db=throw-db-dynamic throw_sim="throw-sim --physics mujoco"
+      cup_db=cup-db-dynamic cup_sim="cup-sim --physics mujoco"
+      ;;
     *) echo "$0: WORLD=$WORLD: kinematic or dynamic" >&2; exit 2 ;;
   esac
   [ -d "$bin" ] || { echo "$0: BIN=$bin is not a directory" >&2; exit 2; }
@@ -28,6 +35,19 @@ setup() {
   trap 'rm -rf "$work"' EXIT
   trap 'exit 130' INT TERM
   cd "$work" || exit 1
+}
+
+# The cup database's query name and its two demonstrations' queries (id 1
+# short, id 2 long): cup_demos DIR sets cup_q, cup_q0, cup_q1.
+cup_demos() {
+  cup_q=$(meta query "$1/index.csv")
+  cup_q0=$(awk -F, '/^#/ || !NF { next } !h { h = 1; next } $1 == 1 { print $2 }' "$1/index.csv")
+  cup_q1=$(awk -F, '/^#/ || !NF { next } !h { h = 1; next } $1 == 2 { print $2 }' "$1/index.csv")
+}
+# cup_query S: the query q0 + S (q1 - q0) (S itself when q0 = 0 and q1 = 1).
+cup_query() {
+  awk -v s="$1" -v a="$cup_q0" -v b="$cup_q1" \
+    'BEGIN { if (a == 0 && b == 1) print s; else printf "%.17g\n", a + s * (b - a) }'
 }
 
 # copy_db NAME DIR: a private copy of data/NAME (without the cache) as DIR.

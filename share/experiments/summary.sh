@@ -76,10 +76,15 @@ trajectories as in the kinematic world, but executed here they track with
 an error (0.011-0.037 rad, torques saturated on up to a fifth of the
 controller steps) and land a few millimetres from the targets they were
 planned for, so the database tags each with where it lands in this world
-(share/make-throw-db.sh --physics mujoco). The cup figures (5, 6, 10) have
-no dynamic counterpart here: cup-sim is one world.
+(share/make-throw-db.sh --physics mujoco). The cup figures (5, 6, 10) run
+in the 3-D MuJoCo cup (`cup-sim --physics mujoco`: a cup of capsules moved
+by force-limited motors, the ball on a tendon) with its own two
+demonstrations (`data/cup-db-dynamic`, a stroke-time family not built
+around the catch, tagged with the miss each reaches; s is the fraction of
+the way from the short one to the long one); it is as deterministic as the
+2-D cup, so Fig. 10's experiments again differ only by their start.
 
 | figure | the paper | measured in the dynamic world | command |
 |---|---|---|---|
 EOF2
-for f in fig2 fig3 fig4 fig8 growth; do cat "$r/dynamic/$f.md"; done
+for f in fig2 fig3 fig4 fig5 fig8 fig10 growth; do cat "$r/dynamic/$f.md"; done
