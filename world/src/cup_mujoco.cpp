@@ -73,7 +73,7 @@ std::string cup_mjcf(const MujocoCupWorld& w, bool picture) {
   std::ostringstream o;
   o << "<mujoco model=\"dmptk-cup\">\n"
     << "  <option timestep=\"" << num(w.timestep) << "\" gravity=\"0 0 " << num(-c.gravity)
-    << "\" integrator=\"Euler\"/>\n"
+    << "\" integrator=\"Euler\"" << (picture ? "" : " collision=\"predefined\"") << "/>\n"
     << "  <default>\n    <geom density=\"" << num(w.density) << "\" solref=\""
     << num(w.contact_time_constant) << " 1\"";
   if (picture) o << " contype=\"0\" conaffinity=\"0\" rgba=\"0.2 0.45 0.75 1\"";
@@ -121,7 +121,17 @@ std::string cup_mjcf(const MujocoCupWorld& w, bool picture) {
     o << "    <motor name=\"" << axis << "\" joint=\"cup_" << axis
       << "\" ctrllimited=\"true\" ctrlrange=\"" << num(-w.force_limit) << " " << num(w.force_limit)
       << "\"/>\n";
-  o << "  </actuator>\n</mujoco>\n";
+  o << "  </actuator>\n";
+  // The only contacts are the ball's with the cup's capsules: listed as pairs (in the
+  // cup's geom order, with the parameters the geoms would mix to), so that MuJoCo
+  // skips its broad phase over the 3 x segments geoms (collision="predefined").
+  o << "  <contact>\n";
+  for (int k = 0; k < w.segments; ++k)
+    for (const char* part : {"wall", "slant", "spoke"})
+      o << "    <pair geom1=\"ball\" geom2=\"" << part << k << "\" condim=\"3\""
+        << " friction=\"1 1 0.005 0.0001 0.0001\" solref=\"" << num(w.contact_time_constant)
+        << " 1\"/>\n";
+  o << "  </contact>\n</mujoco>\n";
   return o.str();
 }
 

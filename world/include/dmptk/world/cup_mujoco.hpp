@@ -11,7 +11,9 @@
 // radius wall_radius. The gaps between neighbouring capsules (3.6 mm at the
 // rim with 16 segments) are far smaller than the ball. The ball is a free
 // sphere. Masses from the geometry at `density` (1000 kg/m^3, MuJoCo's default,
-// which dm_control keeps): ball 65.4 g.
+// which dm_control keeps): ball 65.4 g. The only contacts, the ball with each
+// capsule, are listed as <contact><pair> (collision="predefined"): MuJoCo then
+// skips its broad phase, a third of a step's time (bench/README.md).
 //
 // The cup hangs on two slide joints (x, z) driven by force-limited motors; a
 // controller tracks the commanded rim centre with the cup's own mass:
