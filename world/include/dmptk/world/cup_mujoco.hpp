@@ -11,7 +11,9 @@
 // radius wall_radius. The gaps between neighbouring capsules (3.6 mm at the
 // rim with 16 segments) are far smaller than the ball. The ball is a free
 // sphere. Masses from the geometry at `density` (1000 kg/m^3, MuJoCo's default,
-// which dm_control keeps): ball 65.4 g.
+// which dm_control keeps): ball 65.4 g. The only contacts, the ball with each
+// capsule, are listed as <contact><pair> (collision="predefined"): MuJoCo then
+// skips its broad phase, a third of a step's time (bench/README.md).
 //
 // The cup hangs on two slide joints (x, z) driven by force-limited motors; a
 // controller tracks the commanded rim centre with the cup's own mass:
@@ -62,9 +64,12 @@ struct MujocoCupSample {
 
 // The model's MJCF text: bodies "cup" (joints "cup_x", "cup_z", motors "x",
 // "z") and "ball" (free joint "ball"), sites "anchor" and "ball", tendon
-// "string". Also for a renderer. Throws Error (usage) on a non-positive rope,
-// radius, density, force limit, time constant or timestep, or fewer than 6 segments.
-std::string cup_mjcf(const MujocoCupWorld& world);
+// "string". Throws Error (usage) on a non-positive rope, radius, density, force
+// limit, time constant or timestep, or fewer than 6 segments. With `picture`, the
+// same bodies, joints and geoms for a renderer (pictures.hpp): coloured (cup
+// blue, ball red), no collisions, a light and a checkered backdrop at y = 1,
+// and no tendon (a picture draws the string itself, straight, as it is here).
+std::string cup_mjcf(const MujocoCupWorld& world, bool picture = false);
 
 class MujocoCup {
  public:
