@@ -196,6 +196,32 @@ TEST(DynamicThrow, JointLimitsAreEnforcedAndReported) {
   EXPECT_NEAR(kinematic.limit_position, 2 - 1.5882, 1e-9);
 }
 
+// The plant is sized for the constraint rows it can have at once (mjcf.cpp):
+// with every joint held beyond its limit, friction on every joint and the ball
+// in the hand, all of them are active, and none is dropped (simulate throws
+// when MuJoCo runs out of rows).
+TEST(DynamicThrow, EveryJointAtItsLimitWithTheBallHeldFitsTheModel) {
+  Stiff s;
+  Eigen::VectorXd posture(s.chain.dof());
+  int limited = 0;
+  for (int j = 0; j < s.chain.dof(); ++j) {
+    const ChainJoint& joint = s.chain.joint(j);
+    posture[j] = joint.position_limited ? joint.upper + 0.2 : 0;
+    limited += joint.position_limited;
+  }
+  ASSERT_EQ(limited, s.chain.dof());
+  Trajectory tr;
+  tr.dofs = {"s2"};
+  tr.t = Eigen::VectorXd::LinSpaced(101, 0, 0.2);
+  tr.y = Eigen::MatrixXd::Constant(101, 1, posture[1]);
+  tr.metadata = {{"release", "0.5"}};
+  s.options.world.posture = posture;
+  const DynamicThrowOutcome out = s.world.simulate(tr, s.options);
+  EXPECT_TRUE(out.left_limits);
+  EXPECT_GT(out.outcome.limit_position, 0.1);
+  EXPECT_LT(out.hold_error, 1e-3);
+}
+
 TEST(DynamicThrow, TheOutcomeRowAddsThreeColumnsToTheKinematicOnes) {
   const std::vector<std::string>& columns = dynamic_outcome_columns();
   ASSERT_EQ(columns.size(), throw_outcome_columns().size() + 3);

@@ -271,6 +271,8 @@ DynamicThrowOutcome DynamicWorld::simulate(const Trajectory& tr, const DynamicTh
     mj_step(pm, pd);
     pm->opt.timestep = h;
     if (!released) hold();  // positions of the step's start, as mj_step computed them
+    if (pd->warning[mjWARN_CNSTRFULL].number > 0)  // mjcf.cpp's size() would drop rows
+      throw_data("", "internal: more constraint rows than the MuJoCo model was sized for");
     t += dt;
     record();
     for (int j = 0; j < dof; ++j) {

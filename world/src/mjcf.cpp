@@ -39,6 +39,13 @@ std::string option(double timestep, double gravity, const char* integrator) {
          "\" integrator=\"" + integrator + "\"/>\n";
 }
 
+// The constraint rows a model can have at once (MuJoCo 2.2.2 sizes its arena,
+// which mj_resetData clears on every roll-out, for njmax rows: 500 by default,
+// about 10 MB). None of the models has a geom, so no contacts.
+std::string size(int rows) {
+  return "  <size njmax=\"" + std::to_string(rows) + "\" nconmax=\"0\"/>\n";
+}
+
 // The picture's headlight, floor texture (0.5 m squares) and sky.
 void picture_assets(std::ostringstream& out) {
   out << "  <visual>\n    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.5 0.5 0.5\"/>\n"
@@ -108,6 +115,8 @@ std::string throwing_mjcf(const Chain& chain, MjcfRole role, const MjcfOptions& 
       << "\">\n"
       << "  <compiler angle=\"radian\"/>\n"
       << option(o.timestep, o.gravity, "Euler");
+  // The weld's 6 rows, and per joint its friction loss and a limit (one side at a time).
+  if (!picture) out << size(6 + 2 * static_cast<int>(chain.joints().size()));
   if (picture) picture_assets(out);
   out << "  <worldbody>\n";
   if (picture) picture_ground(out, chain, o.floor_height);
@@ -201,7 +210,7 @@ std::string flight_mjcf(const DynamicBall& ball, double timestep, double gravity
   options.replace(options.size() - 3, 3,
                   ">\n    <flag constraint=\"disable\" contact=\"disable\" passive=\"disable\" "
                   "actuation=\"disable\"/>\n  </option>\n");
-  return "<mujoco model=\"dmptk-flight\">\n" + options +
+  return "<mujoco model=\"dmptk-flight\">\n" + options + size(1) +
          "  <worldbody>\n    <body name=\"ball\">\n      <freejoint name=\"ball\"/>\n"
          "      <inertial pos=\"0 0 0\" mass=\"" +
          num(ball.mass) + "\" diaginertia=\"" + num(inertia) + " " + num(inertia) + " " +
