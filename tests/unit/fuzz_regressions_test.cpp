@@ -73,5 +73,28 @@ TEST(FuzzRegressions, Mjcf) {
 #endif
   replay("fuzz_mjcf", dmptk_fuzz::mjcf);
 }
+// fuzz_mjcf's seeds and regressions must hold a URDF that goes all the way
+// through the throw (the shipped PA-10): copies made before its URDF had
+// inertials were all rejected before MuJoCo, so the fuzzer never reached
+// the simulation (fuzz/README.md, finding 4).
+TEST(FuzzRegressions, MjcfSeedsReachTheSimulation) {
+#ifdef DMPTK_HAVE_LSAN
+  __lsan::ScopedDisabler no_leak_check;  // urdfdom's leaks, as in Urdf
+#endif
+  for (const fs::path& dir :
+       {regressions / "fuzz_mjcf", fs::path(DMPTK_SOURCE_DIR) / "fuzz" / "corpus" / "fuzz_mjcf"}) {
+    int simulated = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      std::ifstream file(entry.path(), std::ios::binary);
+      const std::string data{std::istreambuf_iterator<char>(file),
+                             std::istreambuf_iterator<char>()};
+      try {
+        dmptk_fuzz::mjcf(data);
+        ++simulated;
+      } catch (const dmptk::Error&) {}
+    }
+    EXPECT_GT(simulated, 0) << dir << ": no file reaches the dynamic world's simulation";
+  }
+}
 TEST(FuzzRegressions, Outcome) { replay("fuzz_outcome", dmptk_fuzz::outcome); }
 TEST(FuzzRegressions, CupMujoco) { replay("fuzz_cup_mujoco", dmptk_fuzz::cup_mujoco); }

@@ -37,6 +37,15 @@
     consulted here, so treat them as literature values to be checked. The
     arm's total, 31.4 kg, is consistent with the catalogue's quoted robot
     mass of about 35 kg with its base.
+    Checked on 2026-12-17 (issue 15): a search of the stored public web
+    pages, documentation, GitHub code and issue threads for the PA-10
+    catalogue, Bompos et al. 2007, Kennedy and Desai's PA-10 model, other
+    PA-10 identification papers and open-source PA-10 models (e.g.
+    OpenRAVE's mitsubishi-pa10.zae, which is referenced but not stored)
+    found no page that gives the PA-10's link masses or torque limits: a
+    page titled after Bompos et al. exists in the store, but only its first
+    lines, without the tables. So these masses and limits remain UNVERIFIED
+    recollections; nothing here was changed by the check.
     Centres of mass and inertia tensors are ESTIMATES, not identified
     values: every link a solid cylinder along its own z axis, of the link's
     length and a radius of 0.10 m (shoulder housings), 0.07 m (upper arm),
