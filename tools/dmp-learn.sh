@@ -28,8 +28,10 @@ Writes the learned dmp row.
       --precision E        the goal: an error of at most E (default 0.01)
       --tolerance C[+C...]=T[,...]  the goal instead: every group of target
                            columns within T of the target (Euclidean)
-      --query V[,V...]     stage 1's query and the new example's (default: the
-                           target's values of the database's query names)
+      --query V[,V...]     stage 1's query (default: the target's values of the
+                           database's query names); the new example's is what
+                           the result was measured to reach (or this query, when
+                           the outcome does not measure the query's names)
   -m, --method M           stage 2's method: secant (default), const or fd
       --stall N            stage 2 ends when its best error has fallen by less
                            than 1 % over the last N roll-outs (default 10)
@@ -185,16 +187,31 @@ if [ "$(meta reached "$result")" != 1 ]; then
   say "stage 3: error $(meta learned_error "$result") after $(meta rollouts "$result") roll-outs, $how"
 fi
 
-# Stage 5: the learned movement joins the database, under the query. The
-# log's section stage5 records it, so that a resumed run does not add it twice.
+# Stage 5: the learned movement joins the database (step 5 of the paper, "together with the
+# parameters describing the task"), tagged as a demonstration is: with what it was measured to
+# reach, the result's outcome (its metadata `outcome`) in the database's query names, not the
+# target it aimed at (they differ by up to the goal's tolerance, or more when it was not
+# reached). An outcome without a query name's column leaves the tag at the query. The log's
+# section stage5 records it, so that a resumed run does not add it twice.
 if [ "$add" = 1 ]; then
   if [ -n "$logfile" ] && grep -q '^# section=stage5$' "$logfile"; then
     say "stage 5: already added as example $(sed -n 's/^# added=//p' "$logfile" | tail -n 1) (the log says)"
   else
+    tag=$(meta outcome "$result" | awk -F, -v names="$names" '
+      { for (i = 1; i <= NF; i++) { eq = index($i, "="); v[substr($i, 1, eq - 1)] = substr($i, eq + 1) } }
+      END { n = split(names, q, ","); s = ""
+        for (i = 1; i <= n; i++) { if (!(q[i] in v)) exit; s = s (i > 1 ? "," : "") v[q[i]] }
+        print s }')
+    if [ -n "$tag" ]; then
+      tagged="q = $tag, as measured (the query was $query)"
+    else
+      tag=$query tagged="q = $query (the outcome does not measure the query's $names)"
+    fi
     run 5 dmp-run "$result" > "$work/learned.csv"
-    id=$(run 5 dmp-db add "$db" --query "$query" "$work/learned.csv") || exit $?
-    [ -z "$logfile" ] || printf '# section=stage5\n# added=%s\n# query=%s\n' "$id" "$query" >> "$logfile"
-    say "stage 5: added to $db as example $id at q = $query"
+    id=$(run 5 dmp-db add "$db" --query "$tag" "$work/learned.csv") || exit $?
+    [ -z "$logfile" ] || printf '# section=stage5\n# added=%s\n# query=%s\n# target_query=%s\n' \
+      "$id" "$tag" "$query" >> "$logfile"
+    say "stage 5: added to $db as example $id at $tagged"
   fi
 fi
 

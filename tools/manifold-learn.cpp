@@ -190,6 +190,7 @@ int main(int argc, char** argv) {
     cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts,
                               result.updates);
     if (run.stall > 0) learned.extra_metadata.emplace_back("stalled", result.stalled ? "1" : "0");
+    learning.add_result_metadata(learned);
     std::string q_text;
     for (Eigen::Index i = 0; i < result.query.size(); ++i)
       q_text += (i ? "," : "") + format_number(result.query[i]);
@@ -197,11 +198,11 @@ int main(int argc, char** argv) {
     cli::write_learned(out, run, learned);
     if (!run.quiet)
       std::fprintf(
-          stderr, "manifold-learn: %s: error %s after %ld roll-outs (%ld updates), q = %s\n",
+          stderr, "manifold-learn: %s: error %s%s after %ld roll-outs (%ld updates), q = %s\n",
           result.reached   ? "reached"
           : result.stalled ? "NOT reached (stalled)"
                            : "NOT reached",
-          format_number(result.error).c_str(), result.rollouts, result.updates, q_text.c_str());
+          format_number(result.error).c_str(), learning.repeat_summary().c_str(), result.rollouts, result.updates, q_text.c_str());
     return 0;
   });
 }

@@ -205,21 +205,25 @@ int main(int argc, char** argv) {
     std::erase_if(
         learned.extra_metadata, [](const auto& kv) {  // a learner's, from the start: stale now
           for (const char* key :
-               {"learned_error", "reached", "rollouts", "updates", "method", "mean_error", "query"})
+               {"learned_error", "reached", "rollouts", "updates", "method", "mean_error", "query",
+                "repeats", "spread", "outcome"})
             if (kv.first == key) return true;
           return false;
         });
     cli::add_learned_metadata(learned, result.error, result.reached, result.rollouts,
                               result.updates);
+    learning.add_result_metadata(learned);
     learned.extra_metadata.emplace_back("method", method);
     if (result.mean_error >= 0)
       learned.extra_metadata.emplace_back("mean_error", format_number(result.mean_error));
     cli::write_learned(out, run, learned);
     if (!run.quiet)
       std::fprintf(
-          stderr, "power-learn: %s: error %s after %ld roll-out%s (%ld update%s, %ld parameters)\n",
+          stderr,
+          "power-learn: %s: error %s%s after %ld roll-out%s (%ld update%s, %ld parameters)\n",
           result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(),
-          result.rollouts, result.rollouts == 1 ? "" : "s", result.updates,
+          learning.repeat_summary().c_str(), result.rollouts, result.rollouts == 1 ? "" : "s",
+          result.updates,
           result.updates == 1 ? "" : "s", static_cast<long>(layout.size()));
     return 0;
   });

@@ -6,7 +6,8 @@
 # 2. a target it does not hold (the same point, at an impact angle of -1.08
 #    rad, steeper than the examples' throws there): stage 2 stalls (the
 #    stall rule, dmp-learn(1)), stage 3 reaches 0.01 m and 1 degree, and the
-#    learned throw, thrown again, lands there;
+#    learned throw, thrown again, lands there, where stage 5 tagged the new
+#    example (not at the target's query);
 # 3. run 2 killed with kill -9 (its process group: dmp-learn and the stage's
 #    tool) while it waits for the answer to roll-out K + 1, K random in the
 #    whole run (DMPTK_KILL_AT=K to repeat one), then resumed with --resume:
@@ -52,6 +53,11 @@ grep -q '^# section=stage3$' whole.log || { echo "FAIL: stage 3 did not run off 
 dmp-run whole.dmp | throw-sim | awk -F, 'NR == 3 { p = sqrt(($2 - 2.7) ^ 2 + ($3 - 0.15) ^ 2); q = $4 + 1.08; q = q < 0 ? -q : q
   if (!(p <= 0.01 && q <= 0.0174533)) { print "FAIL: the learned throw lands " p " m off, angle " q " rad off"; exit 1 } }'
 [ "$(examples whole)" = 5 ] || { echo "FAIL: the database did not gain the learned throw"; exit 1; }
+# Stage 5 tagged the new example with where the learned throw lands (thrown again here), as a
+# demonstration is tagged, not with the target's query 2.7,0.15.
+landed=$(dmp-run whole.dmp | throw-sim | awk -F, 'NR == 3 { print $2 "," $3 }')
+tag=$(dmp-db list whole/db | awk -F, '$1 == 5 { print $2 "," $3 }')
+[ "$tag" = "$landed" ] || { echo "FAIL: the new example is tagged $tag, the throw lands at $landed"; exit 1; }
 stage2=$(sed -n '/^# section=stage2$/,/^# section=stage3$/p' whole.log | grep -c '^[0-9]')
 total=$(grep -c '^[0-9]' whole.log)
 

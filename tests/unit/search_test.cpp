@@ -5,6 +5,7 @@
 #include "dmptk/core/checksum.hpp"
 #include "dmptk/core/error.hpp"
 #include "dmptk/core/io.hpp"
+#include "dmptk/core/rng.hpp"
 
 #include <gtest/gtest.h>
 
@@ -436,4 +437,150 @@ TEST(Search, ABatchFailsAtItsFirstFailureAfterKeepingThoseBefore) {
   EXPECT_TRUE(trials[0].replayed && trials[1].replayed && !trials[2].replayed);
   EXPECT_EQ(fine.evaluations(), 1);
   EXPECT_DOUBLE_EQ(trials[2].error, 0.4);
+}
+
+namespace {
+
+// A noisy closed-form world: o_i = 2 p + sigma n_i (i = 1, 2), n_i standard normal drawn from
+// the roll-out's own stream (its number), as an environment draws its noise per roll-out.
+class NoisyDoubling final : public Evaluation {
+ public:
+  explicit NoisyDoubling(double sigma) : sigma_(sigma) {}
+  Eigen::VectorXd evaluate(const Movement& m) override {
+    numbers.push_back(m.number);
+    Rng rng(stream_seed(17, static_cast<std::uint64_t>(m.number)));
+    Eigen::VectorXd o(2);
+    o[0] = 2 * m.parameters[0] + sigma_ * rng.normal();
+    o[1] = 2 * m.parameters[0] + sigma_ * rng.normal();
+    return o;
+  }
+  const std::vector<std::string>& outcome_columns() const override { return columns_; }
+  std::string name() const override { return "noisy"; }
+  std::vector<long> numbers;  // of the roll-outs made, in order
+
+ private:
+  double sigma_;
+  std::vector<std::string> columns_ = {"a", "b"};
+};
+
+Search::Options repeating(long repeats, long budget) {
+  Search::Options o;
+  o.repeats = repeats;
+  o.max_rollouts = budget;
+  return o;
+}
+
+}  // namespace
+
+// The mean of N executions is off the noise-free outcome by sigma sqrt(2 / N) (root mean square
+// over two columns), and the spread reported estimates just that: both fall as 1 / sqrt(N).
+TEST(Search, RepeatsAverageNExecutionsAndTheSpreadFallsAsOneOverSqrtN) {
+  const double sigma = 0.1;
+  const int movements = 400;
+  std::vector<double> rms;
+  for (const long n : {4L, 16L, 64L}) {
+    NoisyDoubling world(sigma);
+    Search search(world, Target::from({{"a", 1}, {"b", 1}}), Goal(1e-9), {"p"}, RolloutLog(),
+                  repeating(n, n * movements));
+    double squares = 0, spreads = 0;
+    for (int k = 0; k < movements; ++k) {
+      const Search::Trial t = search.roll_out(Eigen::VectorXd::Constant(1, 0.5), one_dof(), "");
+      ASSERT_EQ(t.executions, n);
+      EXPECT_DOUBLE_EQ(t.error, std::hypot(t.outcome[0] - 1, t.outcome[1] - 1));
+      squares += t.error * t.error;
+      spreads += t.spread * t.spread;
+    }
+    EXPECT_EQ(search.rollouts(), n * movements);
+    ASSERT_EQ(world.numbers.size(), static_cast<std::size_t>(n * movements));
+    for (std::size_t i = 0; i < world.numbers.size(); ++i)  // each execution a roll-out
+      EXPECT_EQ(world.numbers[i], static_cast<long>(i + 1));
+    const double expected = 2 * sigma * sigma / static_cast<double>(n);
+    // 800 squared normals: the mean square is within 5 % (one sd) of its expectation; 15 % is 3 sd
+    EXPECT_NEAR(squares / movements / expected, 1, 0.15) << n;
+    EXPECT_NEAR(spreads / movements / expected, 1, 0.15) << n;  // s^2 / N is unbiased
+    rms.push_back(std::sqrt(squares / movements));
+  }
+  EXPECT_NEAR(rms[0] / rms[1], 2, 0.3);  // sqrt(16 / 4)
+  EXPECT_NEAR(rms[1] / rms[2], 2, 0.3);
+}
+
+// Each execution is logged with its own number; the columns repeat, mean_error and spread
+// follow the movement's mean so far; a batch is the same roll-outs as one by one, and the
+// budget counts executions (the last movement's cut short).
+TEST(Search, RepeatsAreLoggedEachAndABatchIsTheSameAsOneByOne) {
+  const Target target = Target::from({{"a", 1}, {"b", 1}});
+  TempPath one_log, batch_log;
+  NoisyDoubling one_world(0.1), batch_world(0.1);
+  Search one(one_world, target, Goal(1e-9), {"p"}, RolloutLog::create(one_log.path, {"p"}, {}),
+             repeating(3, 7));
+  Search batch(batch_world, target, Goal(1e-9), {"p"},
+               RolloutLog::create(batch_log.path, {"p"}, {}), repeating(3, 7));
+  std::vector<Search::Trial> expected;
+  for (const Search::Candidate& c : candidates({0.2, 0.4, 0.5, 0.9}))
+    if (!one.done()) expected.push_back(one.roll_out(c.parameters, c.dmp, c.what));
+  const std::vector<Search::Trial> trials = batch.roll_out_batch(candidates({0.2, 0.4, 0.5, 0.9}));
+  ASSERT_EQ(trials.size(), 3u);
+  ASSERT_EQ(expected.size(), 3u);
+  EXPECT_EQ(trials[2].executions, 1);  // 3 + 3 + 1 = 7
+  EXPECT_EQ(trials[2].spread, 0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(trials[i].error, expected[i].error);
+    EXPECT_EQ(trials[i].spread, expected[i].spread);
+  }
+  EXPECT_EQ(read(batch_log.path), read(one_log.path));
+  // The log: 7 rows, each execution's own outcome and error, and the mean's so far.
+  std::istringstream text(read(one_log.path));
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(text, line);)
+    if (line[0] != '#') rows.push_back(split_commas(line));
+  ASSERT_EQ(rows.size(), 8u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"rollout", "p.p", "a", "b", "error", "reward",
+                                               "repeat", "mean_error", "spread", "check"}));
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(2);
+  for (int r = 1; r <= 3; ++r) {
+    const std::vector<std::string>& row = rows[static_cast<std::size_t>(r)];
+    EXPECT_EQ(row[0], std::to_string(r));
+    EXPECT_EQ(row[6], std::to_string(r));
+    const double a = std::stod(row[2]), b = std::stod(row[3]);
+    EXPECT_NEAR(std::stod(row[4]), std::hypot(a - 1, b - 1), 1e-12);
+    sum += Eigen::Vector2d(a, b);
+    const Eigen::VectorXd mean = sum / r;
+    EXPECT_NEAR(std::stod(row[7]), std::hypot(mean[0] - 1, mean[1] - 1), 1e-12);
+  }
+  EXPECT_EQ(std::stod(rows[3][7]), expected[0].error);
+  EXPECT_EQ(std::stod(rows[3][8]), expected[0].spread);
+  EXPECT_EQ(rows[7][6], "1");  // the third movement's one execution
+}
+
+// Resumed with the same repeats, every execution is replayed; with others, the log is refused.
+TEST(Search, ARepeatedRunResumesAndRefusesOtherRepeats) {
+  const Target target = Target::from({{"a", 1}, {"b", 1}});
+  TempPath log;
+  std::vector<Search::Trial> first;
+  {
+    NoisyDoubling world(0.1);
+    Search search(world, target, Goal(1e-9), {"p"}, RolloutLog::create(log.path, {"p"}, {}),
+                  repeating(2, 100));
+    first = search.roll_out_batch(candidates({0.2, 0.4}));
+  }
+  NoisyDoubling again(0.1);
+  Search resumed(again, target, Goal(1e-9), {"p"}, RolloutLog::resume(log.path, {"p"}, {}),
+                 repeating(2, 100));
+  const std::vector<Search::Trial> trials = resumed.roll_out_batch(candidates({0.2, 0.4, 0.5}));
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_TRUE(trials[0].replayed && trials[1].replayed && !trials[2].replayed);
+  EXPECT_EQ(trials[1].error, first[1].error);
+  EXPECT_EQ(trials[1].spread, first[1].spread);
+  EXPECT_EQ(again.numbers, (std::vector<long>{5, 6}));
+  for (const long repeats : {1L, 3L}) {
+    NoisyDoubling other(0.1);
+    Search wrong(other, target, Goal(1e-9), {"p"}, RolloutLog::resume(log.path, {"p"}, {}),
+                 repeating(repeats, 100));
+    const std::string e = error_of([&] { wrong.roll_out_batch(candidates({0.2, 0.2, 0.4})); });
+    EXPECT_NE(e.find(repeats == 1 ? "roll-out 1 of the log was made with repeated executions"
+                                  : "roll-out 3 of the log is execution 1 of its movement, this "
+                                    "run's 3"),
+              std::string::npos)
+        << e;
+  }
 }

@@ -19,7 +19,8 @@ enum RolloutCode {
   jobs_code,
   log_code,
   resume_code,
-  log_section_code
+  log_section_code,
+  repeats_code
 };
 }  // namespace
 
@@ -37,6 +38,12 @@ const char* const rollout_options_help =
                            roll-outs (fd's probes, a CMA-ES generation, a PoWER
                            batch) at once; the result is that of --jobs 1
                            (default 1)
+      --repeats N          execute each movement N times, each a roll-out of its
+                           own (its own number and noise; --jobs may make them
+                           at once), and learn from the mean outcome; the log
+                           adds the columns repeat, mean_error and spread (the
+                           mean's standard error); the budget counts every
+                           execution (default 1)
       --log FILE           append every roll-out to FILE as it completes (never
                            overwrites an existing FILE)
       --resume FILE        continue the run logged in FILE: its roll-outs are
@@ -55,6 +62,7 @@ std::vector<option> with_rollout_options(std::vector<option> o) {
                                      {"env-timeout", required_argument, nullptr, env_timeout_code},
                                      {"env-restart", required_argument, nullptr, env_restart_code},
                                      {"jobs", required_argument, nullptr, 'j'},
+                                     {"repeats", required_argument, nullptr, repeats_code},
                                      {"log", required_argument, nullptr, log_code},
                                      {"resume", required_argument, nullptr, resume_code},
                                      {"log-section", required_argument, nullptr, log_section_code}})
@@ -80,6 +88,7 @@ bool RolloutOptions::handle(int code, const char* value) {
       environment.restarts = parse_int("--env-restart", value, 0, 1000000);
       return true;
     case 'j': jobs = parse_int("--jobs", value, 1, EnvironmentPool::max_jobs); return true;
+    case repeats_code: repeats = parse_int("--repeats", value, 1, 1000000); return true;
     case log_code: log = output_path(value, "--log"); return true;
     case resume_code: resume = output_path(value, "--resume"); return true;
     case log_section_code:
@@ -151,6 +160,7 @@ void LearnerOptions::check_output() const {
 Run::Run(const LearnerOptions& o, Target target, Goal goal,
          std::vector<std::string> parameter_names, RolloutLog::Metadata metadata) {
   const RolloutOptions& r = o.rollout;
+  if (r.repeats > 1) metadata.emplace_back("repeats", std::to_string(r.repeats));
   RolloutLog log;
   if (!r.resume.empty()) {
     if (!r.log.empty() && !same_file(r.log, r.resume))
@@ -171,6 +181,7 @@ Run::Run(const LearnerOptions& o, Target target, Goal goal,
   search.max_rollouts = o.max_rollouts;
   search.stall = o.stall;
   search.stall_fraction = o.stall_fraction;
+  search.repeats = r.repeats;
   search.dt = o.dt;
   if (!o.success.empty()) search.required.push_back(o.success);
   if (!o.quiet && ::isatty(STDERR_FILENO))
@@ -179,6 +190,28 @@ Run::Run(const LearnerOptions& o, Target target, Goal goal,
     };
   search_ = std::make_unique<Search>(*environment_, std::move(target), std::move(goal),
                                      std::move(parameter_names), std::move(log), std::move(search));
+}
+
+void Run::add_result_metadata(Dmp& learned) const {
+  const Search::Best& best = search_->best();
+  if (best.outcome.size() > 0) {
+    std::string text;
+    for (std::size_t c = 0; c < search_->outcome_columns().size(); ++c)
+      text.append(c ? "," : "")
+          .append(search_->outcome_columns()[c])
+          .append("=")
+          .append(format_number(best.outcome[static_cast<Eigen::Index>(c)]));
+    learned.extra_metadata.emplace_back("outcome", text);
+  }
+  if (search_->repeats() == 1) return;
+  learned.extra_metadata.emplace_back("repeats", std::to_string(search_->repeats()));
+  learned.extra_metadata.emplace_back("spread", format_number(search_->best().spread));
+}
+
+std::string Run::repeat_summary() const {
+  if (search_->repeats() == 1) return "";
+  return ", mean of " + std::to_string(search_->best().executions) + " executions, spread " +
+         format_number(search_->best().spread);
 }
 
 void add_learned_metadata(Dmp& learned, double error, bool reached, long rollouts, long updates) {

@@ -24,6 +24,7 @@ struct RolloutOptions {
   Target::Reward reward = Target::Reward::exp;
   EnvironmentEvaluation::Options environment;
   int jobs = 1;  // copies of the environment (--jobs)
+  long repeats = 1;  // executions of each movement, averaged (--repeats; Search::Options)
   std::string log, resume;  // paths, or empty
   std::string log_section;  // --log-section: this run's section of the log (dmp-learn)
   bool handle(int code, const char* value);
@@ -68,6 +69,12 @@ class Run {
   Run(const LearnerOptions& options, Target target, Goal goal,
       std::vector<std::string> parameter_names, RolloutLog::Metadata metadata);
   Search& search() { return *search_; }
+  // The result's metadata `outcome` (what its roll-out was measured to reach, C=V,... over
+  // the outcome's columns; dmp-learn's stage 5 tags the new example with it) and, with
+  // --repeats N > 1, `repeats` and `spread` (appended); and the summary's words for the
+  // repeats (", mean of N executions, spread S", else nothing).
+  void add_result_metadata(Dmp& learned) const;
+  std::string repeat_summary() const;
 
  private:
   std::unique_ptr<EnvironmentPool> environment_;

@@ -78,11 +78,11 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Se
     power.reserve(std::min<long>(search.max_rollouts(), 4096));  // it grows by doubling past this
     power.add(theta0, reward0);
     int since_update = 0;
-    while (!search.done() && search.rollouts() < search.max_rollouts() - 1) {
+    while (!search.done() && search.movements_left() > 1) {
       // The explorations until the next update are independent: one batch.
       std::vector<Search::Candidate> batch;
       const long size = std::min<long>(o.rollouts_per_update - since_update,
-                                       search.max_rollouts() - 1 - search.rollouts());
+                                       search.movements_left() - 1);
       for (long k = 0; k < size; ++k) batch.push_back(candidate(power.explore(), "exploration"));
       const std::vector<Search::Trial> trials = search.roll_out_batch(batch);
       for (std::size_t k = 0; k < trials.size(); ++k) {
@@ -97,11 +97,11 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Se
     theta = power.mean();
   } else {
     Cmaes cmaes(theta0, sigma, 1.0, o.population, o.seed);
-    while (!search.done() && search.rollouts() < search.max_rollouts() - 1) {
+    while (!search.done() && search.movements_left() > 1) {
       // The rest of the generation is independent: one batch.
       std::vector<Search::Candidate> batch;
       const long size =
-          std::min<long>(cmaes.unasked(), search.max_rollouts() - 1 - search.rollouts());
+          std::min<long>(cmaes.unasked(), search.movements_left() - 1);
       for (long k = 0; k < size; ++k) batch.push_back(candidate(cmaes.ask(), "exploration"));
       for (const Search::Trial& trial : search.roll_out_batch(batch)) cmaes.tell(trial.error);
     }

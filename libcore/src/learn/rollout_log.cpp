@@ -87,14 +87,18 @@ RolloutLog RolloutLog::resume(std::string path, std::vector<std::string> paramet
   if (at < stop) {
     const std::vector<std::string> header = split_commas(lines[at]);
     const std::size_t p = log.parameter_names_.size();
-    bool ok = header.size() >= p + 4 && header[0] == "rollout" &&
-              header[header.size() - 3] == "error" && header[header.size() - 2] == "reward" &&
-              header.back() == "check";
+    const std::size_t h = header.size();
+    log.repeat_columns_ = h >= p + 7 && header[h - 4] == "repeat" &&
+                          header[h - 3] == "mean_error" && header[h - 2] == "spread";
+    const std::size_t own = log.repeat_columns_ ? 6 : 3;  // error, reward[, repeat...], check
+    bool ok = h >= p + 1 + own && header[0] == "rollout" && header[h - own] == "error" &&
+              header[h - own + 1] == "reward" && header.back() == "check";
     for (std::size_t i = 0; ok && i < p; ++i) ok = header[1 + i] == "p." + log.parameter_names_[i];
     if (!ok)
       throw_data(name + ":" + std::to_string(at + 1),
                  "not the log of this kind of run (its columns differ)");
-    log.outcome_columns_.assign(header.begin() + static_cast<long>(1 + p), header.end() - 3);
+    log.outcome_columns_.assign(header.begin() + static_cast<long>(1 + p),
+                                header.end() - static_cast<long>(own));
     log.header_written_ = true;
     for (std::size_t r = at + 1; r < stop; ++r) {
       // Every complete line after the header is a row as append() wrote it: its last field
@@ -140,7 +144,8 @@ RolloutLog::RolloutLog(RolloutLog&& other) noexcept
       replayed_(other.replayed_),
       fd_(std::exchange(other.fd_, -1)),
       header_written_(other.header_written_),
-      sealed_(other.sealed_) {
+      sealed_(other.sealed_),
+      repeat_columns_(other.repeat_columns_) {
   section_ = std::move(other.section_);
   other.path_.clear();
 }
@@ -159,6 +164,7 @@ RolloutLog& RolloutLog::operator=(RolloutLog&& other) noexcept {
     header_written_ = other.header_written_;
     section_ = std::move(other.section_);
     sealed_ = other.sealed_;
+    repeat_columns_ = other.repeat_columns_;
   }
   return *this;
 }
@@ -167,19 +173,34 @@ RolloutLog::~RolloutLog() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void RolloutLog::check_columns(const std::vector<std::string>& columns,
-                               const std::string& where) const {
+void RolloutLog::check_columns(const std::vector<std::string>& columns, const std::string& where,
+                               bool repeats) const {
   if (!enabled()) return;
   for (const std::string& c : columns)  // the log's own columns must stay distinct
-    if (c == "rollout" || c == "error" || c == "reward" || c == "check" || c.starts_with("p."))
+    if (c == "rollout" || c == "error" || c == "reward" || c == "check" || c.starts_with("p.") ||
+        (repeats && (c == "repeat" || c == "mean_error" || c == "spread")))
       throw_data(where,
                  "its outcome column '" + c + "' has a name the log uses for its own columns");
 }
 
-std::optional<Eigen::VectorXd> RolloutLog::replay(const Eigen::VectorXd& parameters) {
+void RolloutLog::check_repeats(bool repeats, std::size_t row) const {
+  if (repeats != repeat_columns_)
+    throw_data(path_, "roll-out " + std::to_string(row) + " of the log was made " +
+                          (repeat_columns_ ? "with" : "without") +
+                          " repeated executions, this run " + (repeats ? "repeats" : "does not") +
+                          ": the log is of another run or other options");
+}
+
+std::optional<Eigen::VectorXd> RolloutLog::replay(const Eigen::VectorXd& parameters,
+                                                  long repeat) {
   if (replayed_ >= logged_.size()) return std::nullopt;
   const Eigen::VectorXd& row = logged_[replayed_];
   const auto p = parameters.size();
+  check_repeats(repeat > 0, replayed_ + 1);
+  if (repeat > 0 && row[row.size() - 4] != static_cast<double>(repeat))
+    throw_data(path_, "roll-out " + std::to_string(replayed_ + 1) + " of the log is execution " +
+                          format_number(row[row.size() - 4]) + " of its movement, this run's " +
+                          std::to_string(repeat) + ": the log is of other --repeats");
   for (Eigen::Index i = 0; i < p; ++i)
     if (row[1 + i] != parameters[i])
       throw_data(path_, "roll-out " + std::to_string(replayed_ + 1) +
@@ -189,7 +210,7 @@ std::optional<Eigen::VectorXd> RolloutLog::replay(const Eigen::VectorXd& paramet
                             format_number(parameters[i]) +
                             "): the log is of another run or other options");
   ++replayed_;
-  return Eigen::VectorXd(row.segment(1 + p, row.size() - 4 - p));
+  return Eigen::VectorXd(row.segment(1 + p, row.size() - (repeat_columns_ ? 7 : 4) - p));
 }
 
 void RolloutLog::write_header(const std::vector<std::string>& outcome_columns) {
@@ -204,7 +225,7 @@ void RolloutLog::write_header(const std::vector<std::string>& outcome_columns) {
   text += "rollout";
   for (const auto& p : parameter_names_) text += ",p." + p;
   for (const auto& c : outcome_columns) text += "," + c;
-  text += ",error,reward,check\n";
+  text += repeat_columns_ ? ",error,reward,repeat,mean_error,spread,check\n" : ",error,reward,check\n";
   write_all(fd_, text, path_);
   sync_directory(path_);
   header_written_ = true;
@@ -212,18 +233,30 @@ void RolloutLog::write_header(const std::vector<std::string>& outcome_columns) {
 
 void RolloutLog::append(long number, const Eigen::VectorXd& parameters,
                         const std::vector<std::string>& outcome_columns,
-                        const Eigen::VectorXd& outcome, double error, double reward) {
+                        const Eigen::VectorXd& outcome, double error, double reward,
+                        std::optional<Repeat> repeat) {
   if (!enabled()) return;
   if (sealed_)
     throw_data(path_, "its section " + section_ +
                           " is followed by another, so it cannot grow: the log is of another run");
-  if (!header_written_) write_header(outcome_columns);
+  if (!header_written_) {
+    repeat_columns_ = repeat.has_value();
+    write_header(outcome_columns);
+  }
+  check_repeats(repeat.has_value(), static_cast<std::size_t>(number));
   std::string line = std::to_string(number);
   for (Eigen::Index i = 0; i < parameters.size(); ++i)
     line.append(",").append(format_number(parameters[i]));
   for (Eigen::Index i = 0; i < outcome.size(); ++i)
     line.append(",").append(format_number(outcome[i]));
   line.append(",").append(format_number(error)).append(",").append(format_number(reward));
+  if (repeat)
+    line.append(",")
+        .append(std::to_string(repeat->index))
+        .append(",")
+        .append(format_number(repeat->mean_error))
+        .append(",")
+        .append(format_number(repeat->spread));
   const std::uint32_t check = cksum(line);  // of the text before it
   line.append(",").append(std::to_string(check)).append("\n");
   write_all(fd_, line, path_);

@@ -4,7 +4,9 @@
 #include "dmptk/core/io.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <optional>
 
 namespace dmptk {
 
@@ -40,7 +42,7 @@ void Search::bind(std::vector<std::string> columns, const std::string& where) {
     if (std::find(columns.begin(), columns.end(), name) == columns.end())
       throw_usage(parameter("success", "the success column") +
                   ": the environment's outcome has no column '" + name + "'");
-  log_.check_columns(columns, where);
+  log_.check_columns(columns, where, options_.repeats > 1);
   bound_ = target_.bind(columns);
   goal_.bind(columns);
   outcome_columns_ = std::move(columns);
@@ -65,54 +67,93 @@ Table Search::trajectory(const Dmp& dmp, long number) {
 
 Search::Trial Search::roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp,
                                std::string_view what, Role role) {
-  if (std::optional<Eigen::VectorXd> logged = log_.replay(parameters))
-    return record(parameters, dmp, what, std::move(*logged), true, role);
-  const long number = rollouts_ + 1;
-  const std::function<Table()> table = [&] { return trajectory(dmp, number); };
-  return record(parameters, dmp, what,
-                evaluation_.evaluate(Movement{number, parameters, parameter_names_, table}), false,
-                role);
+  // The first execution is made even past the budget (as a single roll-out always was).
+  const long limit = std::max<long>(1, std::min(options_.repeats, options_.max_rollouts - rollouts_));
+  return execute({Candidate{parameters, dmp, std::string(what), role}}, limit, true).front();
 }
 
 std::vector<Search::Trial> Search::roll_out_batch(const std::vector<Candidate>& candidates) {
+  const long all = static_cast<long>(candidates.size()) * options_.repeats;
+  return execute(candidates, std::max<long>(0, std::min(all, options_.max_rollouts - rollouts_)),
+                 false);
+}
+
+std::vector<Search::Trial> Search::execute(const std::vector<Candidate>& candidates, long limit,
+                                           bool one) {
   std::vector<Trial> trials;
-  const auto n = static_cast<std::size_t>(std::max<long>(
-      0, std::min<long>(static_cast<long>(candidates.size()), options_.max_rollouts - rollouts_)));
-  // The logged ones first (a resumed run), then the rest from the evaluation, all in order.
-  std::size_t next = 0;
-  for (; next < n && !done_; ++next) {
-    const Candidate& c = candidates[next];
-    std::optional<Eigen::VectorXd> logged = log_.replay(c.parameters);
-    if (!logged) break;
-    trials.push_back(record(c.parameters, c.dmp, c.what, std::move(*logged), true, c.role));
-  }
-  if (done_ || next == n) return trials;
-  std::vector<std::function<Table()>> tables;
-  tables.reserve(n - next);
-  std::vector<Movement> movements;
-  movements.reserve(n - next);
-  for (std::size_t i = next; i < n; ++i) {
-    const long number = rollouts_ + 1 + static_cast<long>(i - next);
-    tables.emplace_back(
-        [this, &dmp = candidates[i].dmp, number] { return trajectory(dmp, number); });
-    movements.push_back(
-        Movement{number, candidates[i].parameters, parameter_names_, tables.back()});
-  }
-  evaluation_.evaluate_batch(movements, [&](Eigen::VectorXd outcome) {
-    const Candidate& c = candidates[next++];
-    trials.push_back(record(c.parameters, c.dmp, c.what, std::move(outcome), false, c.role));
+  const long repeats = options_.repeats;
+  std::vector<Eigen::VectorXd> outcomes;
+  bool all_replayed = true;
+  long next = 0;  // the next execution: candidate next / repeats, repeat next % repeats + 1
+  auto take = [&](Eigen::VectorXd outcome, bool replayed) {
+    const Candidate& c = candidates[static_cast<std::size_t>(next / repeats)];
+    const long repeat = next % repeats + 1;
+    ++next;
+    record_execution(c.parameters, std::move(outcome), replayed, repeat, outcomes);
+    all_replayed = all_replayed && replayed;
+    if (repeat == repeats || next == limit) {
+      trials.push_back(conclude(c, outcomes, all_replayed));
+      outcomes.clear();
+      all_replayed = true;
+    }
     return !done_;
-  });
+  };
+  // The logged ones first (a resumed run), then the rest from the evaluation, all in order.
+  while (next < limit && !done_) {
+    const Candidate& c = candidates[static_cast<std::size_t>(next / repeats)];
+    std::optional<Eigen::VectorXd> logged =
+        log_.replay(c.parameters, repeats > 1 ? next % repeats + 1 : 0);
+    if (!logged) break;
+    take(std::move(*logged), true);
+  }
+  if (done_ || next == limit) return trials;
+  // A movement executed again is integrated once.
+  std::vector<std::optional<Table>> integrated(candidates.size());
+  std::vector<std::function<Table()>> tables;
+  tables.reserve(static_cast<std::size_t>(limit - next));
+  std::vector<Movement> movements;
+  movements.reserve(static_cast<std::size_t>(limit - next));
+  for (long i = next; i < limit; ++i) {
+    const long number = rollouts_ + 1 + (i - next);
+    const auto k = static_cast<std::size_t>(i / repeats);
+    tables.emplace_back([this, &dmp = candidates[k].dmp, &table = integrated[k], number] {
+      if (!table) table = trajectory(dmp, number);
+      return *table;
+    });
+    movements.push_back(Movement{number, candidates[k].parameters, parameter_names_,
+                                 tables.back()});
+  }
+  if (one && movements.size() == 1) {
+    take(evaluation_.evaluate(movements.front()), false);
+  } else {
+    evaluation_.evaluate_batch(movements,
+                               [&](Eigen::VectorXd outcome) { return take(std::move(outcome), false); });
+  }
   return trials;
 }
 
-Search::Trial Search::record(const Eigen::VectorXd& parameters, const Dmp& dmp,
-                             std::string_view what, Eigen::VectorXd outcome, bool replayed,
-                             Role role) {
-  Trial t;
-  const long number = rollouts_ + 1;
-  t.outcome = std::move(outcome);
-  t.replayed = replayed;
+std::pair<Eigen::VectorXd, double> Search::mean_and_spread(
+    const std::vector<Eigen::VectorXd>& outcomes) const {
+  const auto k = static_cast<double>(outcomes.size());
+  Eigen::VectorXd mean = outcomes.front();
+  for (std::size_t i = 1; i < outcomes.size(); ++i) mean += outcomes[i];
+  if (outcomes.size() == 1) return {mean, 0.0};
+  mean /= k;
+  double sum = 0;  // sum_c w_c s_c^2 over the target's columns
+  for (std::size_t c = 0; c < bound_.size(); ++c) {
+    double squares = 0;
+    for (const Eigen::VectorXd& o : outcomes) {
+      const double d = o[bound_[c]] - mean[bound_[c]];
+      squares += d * d;
+    }
+    sum += target_.weights[static_cast<Eigen::Index>(c)] * squares / (k - 1);
+  }
+  return {mean, std::sqrt(sum / k)};
+}
+
+void Search::record_execution(const Eigen::VectorXd& parameters, Eigen::VectorXd outcome,
+                              bool replayed, long repeat,
+                              std::vector<Eigen::VectorXd>& outcomes) {
   if (!replayed) {
     if (outcome_columns_.empty()) {
       bind(evaluation_.outcome_columns(), evaluation_.name());
@@ -120,33 +161,66 @@ Search::Trial Search::record(const Eigen::VectorXd& parameters, const Dmp& dmp,
       throw_data(evaluation_.name(), "its outcome columns differ from the log's");
     }
   }
+  const double error = target_.error(outcome, bound_);
+  rollouts_ += 1;
+  outcomes.push_back(std::move(outcome));
+  if (replayed) return;
+  if (options_.repeats == 1) {
+    log_.append(rollouts_, parameters, outcome_columns_, outcomes.back(), error,
+                target_.reward(error));
+  } else {
+    const auto [mean, spread] = mean_and_spread(outcomes);
+    log_.append(rollouts_, parameters, outcome_columns_, outcomes.back(), error,
+                target_.reward(error),
+                RolloutLog::Repeat{repeat, target_.error(mean, bound_), spread});
+  }
+}
+
+Search::Trial Search::conclude(const Candidate& c, const std::vector<Eigen::VectorXd>& outcomes,
+                               bool replayed) {
+  Trial t;
+  const long number = rollouts_;
+  auto [mean, spread] = mean_and_spread(outcomes);
+  t.outcome = std::move(mean);
+  t.spread = spread;
+  t.executions = static_cast<long>(outcomes.size());
+  t.replayed = replayed;
   t.error = target_.error(t.outcome, bound_);
   t.reward = target_.reward(t.error);
-  rollouts_ = number;
-  if (!t.replayed) log_.append(number, parameters, outcome_columns_, t.outcome, t.error, t.reward);
   t.reached = goal_.reached(target_, t.error, t.outcome, targeted(t.outcome));
-  const bool candidate = role == Role::candidate;
+  const bool candidate = c.role == Role::candidate;
   if (candidate && becomes_result(t.reached, t.error, best_.reached, best_.error)) {
-    best_.parameters = parameters;
-    best_.dmp = dmp;
+    best_.parameters = c.parameters;
+    best_.dmp = c.dmp;
     best_.error = t.error;
     best_.reached = t.reached;
+    best_.spread = t.spread;
+    best_.executions = t.executions;
+    best_.outcome = t.outcome;
   }
   if ((candidate && t.reached) || rollouts_ >= options_.max_rollouts) done_ = true;
   if (options_.stall > 0) {
-    best_errors_.push_back(best_.error);
-    const auto k = static_cast<long>(best_errors_.size());
-    if (!best_.reached && k > options_.stall &&
-        !(best_.error <= (1 - options_.stall_fraction) *
-                             best_errors_[static_cast<std::size_t>(k - 1 - options_.stall)]))
-      done_ = stalled_ = true;
+    for (long e = 0; e < t.executions; ++e) {  // the rule counts roll-outs (executions)
+      best_errors_.push_back(best_.error);
+      const auto k = static_cast<long>(best_errors_.size());
+      if (!best_.reached && k > options_.stall &&
+          !(best_.error <= (1 - options_.stall_fraction) *
+                               best_errors_[static_cast<std::size_t>(k - 1 - options_.stall)]))
+        done_ = stalled_ = true;
+    }
   }
   if (options_.progress) {
     std::string text = "roll-out ";
+    if (t.executions > 1) text.append(std::to_string(number - t.executions + 1)).append("-");
     text.append(std::to_string(number))
         .append(t.replayed ? " (from the log)" : "")
         .append(" (")
-        .append(what);
+        .append(c.what);
+    if (t.executions > 1)
+      text.append(", mean of ")
+          .append(std::to_string(t.executions))
+          .append(", spread ")
+          .append(format_number(t.spread));
     text.append("): error ")
         .append(format_number(t.error))
         .append(", best ")

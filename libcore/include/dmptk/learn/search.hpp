@@ -8,6 +8,13 @@
 // is also done when it stops improving: after roll-out k > N, when the
 // result's error is above (1 - stall_fraction) times what it was after
 // roll-out k - N (the rule of dmp-learn's switch from stage 2 to stage 3).
+// With `repeats` N > 1 (noise-aware evaluation) a learner's roll-out of a
+// movement executes it N times, each a roll-out of its own (its own number,
+// so its own noise, and its own row of the log); the learner, the goal and
+// the result see the mean of the N outcomes, and its spread: the standard
+// error of that mean in the error's metric, sqrt(sum_c w_c s_c^2 / N) over
+// the target's columns c (s_c the sample standard deviation). The budget
+// counts the executions; the last movement's may be cut short by it.
 #pragma once
 
 #include "dmptk/dmp/dmp.hpp"
@@ -44,6 +51,7 @@ class Search {
     std::vector<std::string> required;  // outcome columns that must exist, besides the target's
     long stall = 0;                     // > 0: done when N roll-outs improved too little
     double stall_fraction = 0.01;       // the least relative improvement over `stall` roll-outs
+    long repeats = 1;                   // executions of each movement, their outcomes averaged
     // Told of each roll-out: "roll-out N[ (from the log)] (what): error E, best B[, reached]".
     std::function<void(const std::string&)> progress;
   };
@@ -51,6 +59,8 @@ class Search {
     Eigen::VectorXd outcome;
     double error = 0, reward = 0;
     bool replayed = false, reached = false;
+    double spread = 0;   // the mean's standard error (0 for one execution)
+    long executions = 1;  // how many made the mean (repeats, or fewer at the budget's end)
   };
   enum class Role { candidate, probe };  // a probe can neither stop the run nor be its result
   struct Best {
@@ -58,6 +68,9 @@ class Search {
     Dmp dmp;
     double error;
     bool reached = false;
+    double spread = 0;
+    long executions = 1;
+    Eigen::VectorXd outcome;  // what it was measured to reach (the mean, with repeats)
   };
   // `parameter_names` name the learner's parameters (query or theta), as the log does.
   Search(Evaluation& evaluation, Target target, Goal goal, std::vector<std::string> parameter_names,
@@ -82,6 +95,11 @@ class Search {
   bool stalled() const { return stalled_; }
   long rollouts() const { return rollouts_; }
   long max_rollouts() const { return options_.max_rollouts; }
+  long repeats() const { return options_.repeats; }
+  // The movements the budget has room for (the last one's executions possibly cut short).
+  long movements_left() const {
+    return (options_.max_rollouts - rollouts_ + options_.repeats - 1) / options_.repeats;
+  }
   const Best& best() const { return best_; }
   const Target& target() const { return target_; }
   const std::vector<std::string>& outcome_columns() const { return outcome_columns_; }
@@ -92,9 +110,19 @@ class Search {
   void bind(std::vector<std::string> columns, const std::string& where);
   // The trajectory of roll-out `number` (a data error names the roll-out).
   Table trajectory(const Dmp& dmp, long number);
-  // Roll-out rollouts_ + 1 with its outcome: scored, logged, kept, told.
-  Trial record(const Eigen::VectorXd& parameters, const Dmp& dmp, std::string_view what,
-               Eigen::VectorXd outcome, bool replayed, Role role);
+  // The executions of candidates (each `repeats` times), at most `limit`, the logged ones first;
+  // `one`: made by evaluate() when a single one is left (roll_out()).
+  std::vector<Trial> execute(const std::vector<Candidate>& candidates, long limit, bool one);
+  // Roll-out rollouts_ + 1, execution `repeat` (1, 2, ...) of its movement: bound, logged and
+  // added to `outcomes`, the movement's so far.
+  void record_execution(const Eigen::VectorXd& parameters, Eigen::VectorXd outcome,
+                        bool replayed, long repeat, std::vector<Eigen::VectorXd>& outcomes);
+  // The movement's trial from its executions' outcomes: scored, kept, told.
+  Trial conclude(const Candidate& candidate, const std::vector<Eigen::VectorXd>& outcomes,
+                 bool replayed);
+  // The mean of `outcomes` and its spread (see above).
+  std::pair<Eigen::VectorXd, double> mean_and_spread(
+      const std::vector<Eigen::VectorXd>& outcomes) const;
   Evaluation& evaluation_;
   Target target_;
   Goal goal_;
