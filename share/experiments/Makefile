@@ -69,6 +69,9 @@ PNGS := $(FIGS:%=$(R)/%.png)
 MDS  := $(R)/fig2.md $(R)/fig3.md $(R)/fig4.md $(R)/fig5.md $(R)/fig8.md $(R)/fig10.md $(R)/growth.md
 DPNGS := $(DFIGS:%=$(D)/%.png)
 DMDS := $(DFIGS:%=$(D)/%.md)
+# Stage 1 in the paper's settings and ours (stage1.sh; a table, no plot).
+MDS  += $(R)/stage1.md
+DMDS += $(D)/stage1.md
 tools = $(addprefix $(bin)/,$(1))
 run   = mkdir -p $(R) && sh $(here)/$(1) $(bin) $(R) $(data)
 # An experiment of independent runs (lib.sh's experiment): on BACKEND.
@@ -116,6 +119,14 @@ $(R)/cup-mujoco-family.csv $(R)/cup-mujoco-path.csv $(R)/cup-mujoco-learn.csv $(
 	$(call run,cup-mujoco.sh)
 $(R)/growth.csv $(R)/growth-test.csv $(R)/growth.md &: growth.sh lib.sh $(call tools,dmp-db dmp-generalize dmp-run manifold-learn throw-sim) $(data)/throw-db/index.csv
 	$(call run,growth.sh)
+
+.PHONY: stage1 stage1-dynamic
+stage1: $(R)/stage1.md
+stage1-dynamic: $(D)/stage1.md
+$(R)/stage1.csv $(R)/stage1.md &: stage1.sh lib.sh $(call tools,dmp-generalize dmp-run throw-sim) $(data)/throw-db/index.csv
+	$(call run,stage1.sh)
+$(D)/stage1.csv $(D)/stage1.md &: stage1.sh lib.sh $(call tools,dmp-generalize dmp-run throw-sim) $(data)/throw-db-dynamic/index.csv
+	$(call drun,stage1.sh)
 
 # The dynamic world's experiments (the same scripts, WORLD=dynamic).
 $(D)/fig2.csv $(D)/fig2-runs.csv $(D)/fig2.md &: fig2.sh lib.sh $(call tools,manifold-learn throw-sim) $(data)/throw-db-dynamic/index.csv

@@ -21,6 +21,7 @@ which show the set-up and photographs of the robot.
 |---|---|---|---|
 EOF
 for f in fig2 fig3 fig4 fig5 fig8 fig10 growth; do cat "$r/$f.md"; done
+[ ! -e "$r/stage1.md" ] || cat "$r/stage1.md"  # stage 1, the paper's settings and ours
 cat <<'EOF'
 
 ## Where we differ from the paper, and why
@@ -83,3 +84,4 @@ no dynamic counterpart here: cup-sim is one world.
 |---|---|---|---|
 EOF2
 for f in fig2 fig3 fig4 fig8 growth; do cat "$r/dynamic/$f.md"; done
+[ ! -e "$r/dynamic/stage1.md" ] || cat "$r/dynamic/stage1.md"
