@@ -197,12 +197,13 @@ int main(int argc, char** argv) {
     learned.extra_metadata.emplace_back("query", q_text);
     cli::write_learned(out, run, learned);
     if (!run.quiet)
-      std::fprintf(
-          stderr, "manifold-learn: %s: error %s%s after %ld roll-outs (%ld updates), q = %s\n",
-          result.reached   ? "reached"
-          : result.stalled ? "NOT reached (stalled)"
-                           : "NOT reached",
-          format_number(result.error).c_str(), learning.repeat_summary().c_str(), result.rollouts, result.updates, q_text.c_str());
+      std::fprintf(stderr,
+                   "manifold-learn: %s: error %s%s after %ld roll-outs (%ld updates), q = %s\n",
+                   result.reached   ? "reached"
+                   : result.stalled ? "NOT reached (stalled)"
+                                    : "NOT reached",
+                   format_number(result.error).c_str(), learning.repeat_summary().c_str(),
+                   result.rollouts, result.updates, q_text.c_str());
     return 0;
   });
 }

@@ -204,9 +204,8 @@ int main(int argc, char** argv) {
     Dmp learned = result.dmp;
     std::erase_if(
         learned.extra_metadata, [](const auto& kv) {  // a learner's, from the start: stale now
-          for (const char* key :
-               {"learned_error", "reached", "rollouts", "updates", "method", "mean_error", "query",
-                "repeats", "spread", "outcome"})
+          for (const char* key : {"learned_error", "reached", "rollouts", "updates", "method",
+                                  "mean_error", "query", "repeats", "spread", "outcome"})
             if (kv.first == key) return true;
           return false;
         });
@@ -223,8 +222,7 @@ int main(int argc, char** argv) {
           "power-learn: %s: error %s%s after %ld roll-out%s (%ld update%s, %ld parameters)\n",
           result.reached ? "reached" : "NOT reached", format_number(result.error).c_str(),
           learning.repeat_summary().c_str(), result.rollouts, result.rollouts == 1 ? "" : "s",
-          result.updates,
-          result.updates == 1 ? "" : "s", static_cast<long>(layout.size()));
+          result.updates, result.updates == 1 ? "" : "s", static_cast<long>(layout.size()));
     return 0;
   });
 }

@@ -23,8 +23,8 @@ struct RolloutOptions {
   std::string target_text, weights_text;
   Target::Reward reward = Target::Reward::exp;
   EnvironmentEvaluation::Options environment;
-  int jobs = 1;  // copies of the environment (--jobs)
-  long repeats = 1;  // executions of each movement, averaged (--repeats; Search::Options)
+  int jobs = 1;             // copies of the environment (--jobs)
+  long repeats = 1;         // executions of each movement, averaged (--repeats; Search::Options)
   std::string log, resume;  // paths, or empty
   std::string log_section;  // --log-section: this run's section of the log (dmp-learn)
   bool handle(int code, const char* value);

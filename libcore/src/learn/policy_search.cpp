@@ -81,8 +81,8 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Se
     while (!search.done() && search.movements_left() > 1) {
       // The explorations until the next update are independent: one batch.
       std::vector<Search::Candidate> batch;
-      const long size = std::min<long>(o.rollouts_per_update - since_update,
-                                       search.movements_left() - 1);
+      const long size =
+          std::min<long>(o.rollouts_per_update - since_update, search.movements_left() - 1);
       for (long k = 0; k < size; ++k) batch.push_back(candidate(power.explore(), "exploration"));
       const std::vector<Search::Trial> trials = search.roll_out_batch(batch);
       for (std::size_t k = 0; k < trials.size(); ++k) {
@@ -100,8 +100,7 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Se
     while (!search.done() && search.movements_left() > 1) {
       // The rest of the generation is independent: one batch.
       std::vector<Search::Candidate> batch;
-      const long size =
-          std::min<long>(cmaes.unasked(), search.movements_left() - 1);
+      const long size = std::min<long>(cmaes.unasked(), search.movements_left() - 1);
       for (long k = 0; k < size; ++k) batch.push_back(candidate(cmaes.ask(), "exploration"));
       for (const Search::Trial& trial : search.roll_out_batch(batch)) cmaes.tell(trial.error);
     }

@@ -191,8 +191,7 @@ void RolloutLog::check_repeats(bool repeats, std::size_t row) const {
                           ": the log is of another run or other options");
 }
 
-std::optional<Eigen::VectorXd> RolloutLog::replay(const Eigen::VectorXd& parameters,
-                                                  long repeat) {
+std::optional<Eigen::VectorXd> RolloutLog::replay(const Eigen::VectorXd& parameters, long repeat) {
   if (replayed_ >= logged_.size()) return std::nullopt;
   const Eigen::VectorXd& row = logged_[replayed_];
   const auto p = parameters.size();
@@ -225,7 +224,8 @@ void RolloutLog::write_header(const std::vector<std::string>& outcome_columns) {
   text += "rollout";
   for (const auto& p : parameter_names_) text += ",p." + p;
   for (const auto& c : outcome_columns) text += "," + c;
-  text += repeat_columns_ ? ",error,reward,repeat,mean_error,spread,check\n" : ",error,reward,check\n";
+  text +=
+      repeat_columns_ ? ",error,reward,repeat,mean_error,spread,check\n" : ",error,reward,check\n";
   write_all(fd_, text, path_);
   sync_directory(path_);
   header_written_ = true;

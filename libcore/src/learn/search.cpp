@@ -68,7 +68,8 @@ Table Search::trajectory(const Dmp& dmp, long number) {
 Search::Trial Search::roll_out(const Eigen::VectorXd& parameters, const Dmp& dmp,
                                std::string_view what, Role role) {
   // The first execution is made even past the budget (as a single roll-out always was).
-  const long limit = std::max<long>(1, std::min(options_.repeats, options_.max_rollouts - rollouts_));
+  const long limit =
+      std::max<long>(1, std::min(options_.repeats, options_.max_rollouts - rollouts_));
   return execute({Candidate{parameters, dmp, std::string(what), role}}, limit, true).front();
 }
 
@@ -120,14 +121,14 @@ std::vector<Search::Trial> Search::execute(const std::vector<Candidate>& candida
       if (!table) table = trajectory(dmp, number);
       return *table;
     });
-    movements.push_back(Movement{number, candidates[k].parameters, parameter_names_,
-                                 tables.back()});
+    movements.push_back(
+        Movement{number, candidates[k].parameters, parameter_names_, tables.back()});
   }
   if (one && movements.size() == 1) {
     take(evaluation_.evaluate(movements.front()), false);
   } else {
-    evaluation_.evaluate_batch(movements,
-                               [&](Eigen::VectorXd outcome) { return take(std::move(outcome), false); });
+    evaluation_.evaluate_batch(
+        movements, [&](Eigen::VectorXd outcome) { return take(std::move(outcome), false); });
   }
   return trials;
 }
@@ -152,8 +153,7 @@ std::pair<Eigen::VectorXd, double> Search::mean_and_spread(
 }
 
 void Search::record_execution(const Eigen::VectorXd& parameters, Eigen::VectorXd outcome,
-                              bool replayed, long repeat,
-                              std::vector<Eigen::VectorXd>& outcomes) {
+                              bool replayed, long repeat, std::vector<Eigen::VectorXd>& outcomes) {
   if (!replayed) {
     if (outcome_columns_.empty()) {
       bind(evaluation_.outcome_columns(), evaluation_.name());

@@ -77,7 +77,7 @@ class RolloutLog {
   std::size_t replayed_ = 0;
   int fd_ = -1;
   bool header_written_ = false;
-  bool sealed_ = false;  // another section follows this one: it cannot grow
+  bool sealed_ = false;          // another section follows this one: it cannot grow
   bool repeat_columns_ = false;  // the header has repeat,mean_error,spread
 };
 

@@ -59,7 +59,7 @@ class Search {
     Eigen::VectorXd outcome;
     double error = 0, reward = 0;
     bool replayed = false, reached = false;
-    double spread = 0;   // the mean's standard error (0 for one execution)
+    double spread = 0;    // the mean's standard error (0 for one execution)
     long executions = 1;  // how many made the mean (repeats, or fewer at the budget's end)
   };
   enum class Role { candidate, probe };  // a probe can neither stop the run nor be its result
@@ -115,8 +115,8 @@ class Search {
   std::vector<Trial> execute(const std::vector<Candidate>& candidates, long limit, bool one);
   // Roll-out rollouts_ + 1, execution `repeat` (1, 2, ...) of its movement: bound, logged and
   // added to `outcomes`, the movement's so far.
-  void record_execution(const Eigen::VectorXd& parameters, Eigen::VectorXd outcome,
-                        bool replayed, long repeat, std::vector<Eigen::VectorXd>& outcomes);
+  void record_execution(const Eigen::VectorXd& parameters, Eigen::VectorXd outcome, bool replayed,
+                        long repeat, std::vector<Eigen::VectorXd>& outcomes);
   // The movement's trial from its executions' outcomes: scored, kept, told.
   Trial conclude(const Candidate& candidate, const std::vector<Eigen::VectorXd>& outcomes,
                  bool replayed);
