@@ -26,6 +26,7 @@ quad_targets 2010 100 | awk 'BEGIN { print "# kind=queries"; print "x,y" } { pri
 grep -v '^#' targets.csv | tail -n +2 > t.txt
 echo "forcing,kernel,median,mean,p90,worst,landed" > stage1.csv
 for setting in "none tricube" "none gaussian" "amplitude tricube" "amplitude gaussian"; do
+  # shellcheck disable=SC2086 # a setting is two words
   set -- $setting
   h=0.5
   [ "$2" = gaussian ] || h=1.5
