@@ -1,9 +1,10 @@
 #!/bin/sh
 # Reproduction error of each fit method on the shipped demonstrations and two made here:
 #   sh bench/fit-accuracy.sh BIN-DIR [DMP-FIT-OPTIONS...]
-# For each demonstration, method (lwr, ls, ceres, traj) and basis count (10, 25), the worst
-# over the DOFs of rms/range of `dmp-fit --report` (the fitted DMP integrated by dmp-run's
-# integrator at the demonstration's times, against the demonstration; noisy-5mm also against
+# For each demonstration, method (lwr, ls, ceres, traj: the default) and basis count (10,
+# 25), the worst over the DOFs of rms/range of `dmp-fit --report` (the fitted DMP
+# integrated by dmp-run's integrator at the demonstration's times, against the
+# demonstration; noisy-5mm also against
 # its noise-free truth), and the same over the 0.5 tau after the end (the rest tail every fit
 # is given by default: dmp-run --duration 1.5tau against g). Prints two markdown tables; the
 # best of each row and basis count is in bold.

@@ -16,8 +16,9 @@ const char* help_text = R"(Usage: dmp-fit [OPTIONS] [FILE]
 Fit a dynamic movement primitive to each demonstration (trajectory table) of
 FILE or standard input, and write one dmp table (one row) per demonstration.
 
-  -m, --method M           lwr, ls (default), ceres (robust, trajectory space) or
-                           traj (least squares in trajectory space)
+  -m, --method M           traj (default: least squares in trajectory space), lwr,
+                           ls or ceres (robust, trajectory space)
+      --rest-weight W      traj: weight of each rest-tail sample (default 0.3)
 %MODEL%      --loss L             ceres loss: huber (default), cauchy or none
       --loss-scale S       ceres loss scale in position units (default: from the data)
       --max-iterations N   ceres iterations at most (default 100)
@@ -71,9 +72,10 @@ int main(int argc, char** argv) {
     bool want_report = false, quiet = false;
     std::string output = "-", reference_file;
     TableFormat format = TableFormat::text;
-    enum { loss = 256, loss_scale, max_it, rep, against, binary };
+    enum { loss = 256, loss_scale, max_it, rep, against, binary, rest_weight };
     const std::vector<option> longs =
         cli::with_model_options({{"method", required_argument, nullptr, 'm'},
+                                 {"rest-weight", required_argument, nullptr, rest_weight},
                                  {"loss", required_argument, nullptr, loss},
                                  {"loss-scale", required_argument, nullptr, loss_scale},
                                  {"max-iterations", required_argument, nullptr, max_it},
@@ -95,6 +97,11 @@ int main(int argc, char** argv) {
         case loss:
           fit.loss = static_cast<RobustLoss>(
               cli::parse_choice("--loss", optarg, {"none", "huber", "cauchy"}));
+          break;
+        case rest_weight:
+          fit.rest_weight = cli::parse_double("--rest-weight", optarg);
+          if (!(fit.rest_weight >= 0 && fit.rest_weight <= 1e6))
+            throw_usage("--rest-weight must be from 0 to 1e6");
           break;
         case loss_scale: fit.loss_scale = cli::parse_positive("--loss-scale", optarg); break;
         case max_it:

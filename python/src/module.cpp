@@ -655,10 +655,13 @@ Arrays are copied in and out.)")
   // ---- fit, roll-out, step ----
   m.def(
       "fit",
-      [](const py::object& demo, const std::string& method, const std::string& loss,
-         double loss_scale, int max_iterations, const py::kwargs& kw) {
+      [](const py::object& demo, const std::string& method, double rest_weight,
+         const std::string& loss, double loss_scale, int max_iterations, const py::kwargs& kw) {
         FitOptions f = model_from(kw, "none").fit();
         f.method = static_cast<FitMethod>(choice("method", method, {"lwr", "ls", "ceres", "traj"}));
+        if (!(rest_weight >= 0 && rest_weight <= 1e6))
+          throw_usage("rest_weight must be from 0 to 1e6");
+        f.rest_weight = rest_weight;
         f.loss = static_cast<RobustLoss>(choice("loss", loss, {"none", "huber", "cauchy"}));
         f.loss_scale = loss_scale;
         if (max_iterations < 1 || max_iterations > 100000)
@@ -668,7 +671,8 @@ Arrays are copied in and out.)")
         py::gil_scoped_release release;
         return fit_dmp(d, f);
       },
-      "demo"_a, "method"_a = "ls", "loss"_a = "huber", "loss_scale"_a = -1.0,
+      "demo"_a, "method"_a = "traj", "rest_weight"_a = 0.3, "loss"_a = "huber",
+      "loss_scale"_a = -1.0,
       "max_iterations"_a = 100,
       R"(Fits a DMP to one demonstration (a trajectory Table or Trajectory), as dmp-fit.
 Model keywords: basis=25, alpha_z=48, beta_z=alpha_z/4, alpha_x=2, width_scale=1,

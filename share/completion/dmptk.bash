@@ -53,6 +53,7 @@ V version -
 
 _dmptk_opts_dmp_fit="
 m method one:lwr,ls,ceres,traj
+- rest-weight value
 $_dmptk_model
 - forcing-scale one:none,amplitude
 - loss one:huber,cauchy,none

@@ -78,7 +78,7 @@ BEGIN {
     print "# basis=" basis
     print "# width_scale=1"
     print "# forcing_scale=none"
-    print "# fit=ls"
+    print "# fit=traj"  # dmp-fit's default method
     print "# sample_dt=" sprintf("%.15g", tau / (rows - 1))
     T = (rows - 1) * dt
     sT = (exact || minjerk) ? 1 : 1 - (1 + w * T) * exp(-w * T)

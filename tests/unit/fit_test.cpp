@@ -74,6 +74,7 @@ TEST(Fit, GivenDerivativesAreUsedInsteadOfTheDifferentiator) {
   Trajectory wrong = with;
   wrong.ydd.setZero();  // a wrong acceleration column must change the fit
   FitOptions o;
+  o.method = FitMethod::ls;  // (traj uses no derivatives but the initial velocity)
   const Dmp a = fit_dmp(with, o), b = fit_dmp(without, o), c = fit_dmp(wrong, o);
   const double differentiator_error = (a.w - b.w).cwiseAbs().maxCoeff();
   EXPECT_LT(differentiator_error, 0.01 * a.w.cwiseAbs().maxCoeff());
@@ -89,6 +90,7 @@ TEST(Fit, CeresIsRobustToOutliersWhereLeastSquaresIsNot) {
   for (Eigen::Index i = 20; i < noisy.samples() - 1; i += 37)
     noisy.y(i, 0) += 0.05;  // marker swaps
   FitOptions ls, robust;
+  ls.method = FitMethod::ls;
   robust.method = FitMethod::ceres;
   const double e_ls = worst_relative_rms(fit_dmp(noisy, ls), truth);
   const double e_robust = worst_relative_rms(fit_dmp(noisy, robust), truth);
@@ -245,7 +247,9 @@ TEST(Fit, TrajRecoversTheInitialVelocityAndWeightsOfAMovingStart) {
 
 // Per DOF, the rms difference between the DMP integrated over the demonstration and its rest
 // tail (tail * (M - 1) samples at the mean interval) and the demonstration followed by g.
-Eigen::VectorXd rms_with_tail(const Dmp& m, const Trajectory& d, double tail) {
+// Per DOF: sqrt of (sum over the samples + weight * sum over the tail of rest at g) of the
+// squared position error, divided by the number of rows: what traj minimises (up to its ridge).
+Eigen::VectorXd rms_with_tail(const Dmp& m, const Trajectory& d, double tail, double weight = 1) {
   const Eigen::Index samples = d.samples();
   const auto extra = static_cast<Eigen::Index>(std::floor(tail * (samples - 1) + 1e-9));
   Eigen::VectorXd t(samples + extra);
@@ -257,9 +261,9 @@ Eigen::VectorXd rms_with_tail(const Dmp& m, const Trajectory& d, double tail) {
   target.bottomRows(extra).rowwise() = d.y.row(samples - 1);
   Integrator integrator;
   integrator.positions_at(m, t, y);
-  return ((y - target).array().square().colwise().sum() / static_cast<double>(t.size()))
-      .sqrt()
-      .transpose();
+  Eigen::ArrayXXd squared = (y - target).array().square();
+  squared.bottomRows(extra) *= weight;
+  return (squared.colwise().sum() / static_cast<double>(t.size())).sqrt().transpose();
 }
 
 TEST(Fit, TrajReproducesEveryShippedDemonstrationAtLeastAsWellAsLs) {
@@ -271,13 +275,18 @@ TEST(Fit, TrajReproducesEveryShippedDemonstrationAtLeastAsWellAsLs) {
       ls.method = FitMethod::ls;
       traj.method = FitMethod::traj;
       ls.basis = traj.basis = basis;
-      // Default options (0.5 tau rest tail, ridge 1e-9): traj minimises the error of the
-      // integrated movement over the demonstration and its rest tail, per DOF; ls's DMP is one
-      // of those it chooses from (up to the ridge), so no DOF is worse.
-      const Eigen::VectorXd a = rms_with_tail(fit_dmp(d, ls), d, 0.5);
-      const Eigen::VectorXd b = rms_with_tail(fit_dmp(d, traj), d, 0.5);
-      for (Eigen::Index k = 0; k < d.dof_count(); ++k)
-        EXPECT_LE(b[k], a[k] * (1 + 1e-6)) << name << " " << basis << " basis, DOF " << k;
+      // Default options (0.5 tau rest tail of weight 0.3, ridge 1e-9): traj minimises the
+      // error of the integrated movement over the demonstration and its weighted rest tail, per
+      // DOF; ls's DMP is one of those it chooses from (up to the ridge), so no DOF is worse.
+      // The same for an unweighted tail.
+      for (double weight : {0.3, 1.0}) {
+        traj.rest_weight = weight;
+        const Eigen::VectorXd a = rms_with_tail(fit_dmp(d, ls), d, 0.5, weight);
+        const Eigen::VectorXd b = rms_with_tail(fit_dmp(d, traj), d, 0.5, weight);
+        for (Eigen::Index k = 0; k < d.dof_count(); ++k)
+          EXPECT_LE(b[k], a[k] * (1 + 1e-6))
+              << name << " " << basis << " basis, weight " << weight << ", DOF " << k;
+      }
       // Without the tail the same holds for the reproduction error itself.
       ls.rest_tail = traj.rest_tail = 0;
       ls.ridge = traj.ridge = 0;
@@ -304,4 +313,75 @@ TEST(Fit, ADemonstrationStartingAtTwoRangesPerSecondIsReproducedWithinHalfAPerce
   const Dmp r = fit_dmp(d, rest);
   EXPECT_EQ(r.yd0.size(), 0);
   EXPECT_GT(worst_relative_rms(r, d), 2 * worst_relative_rms(m, d));
+}
+
+TEST(Fit, TheDefaultIsTrajWithARestTailOfWeightPointThree) {
+  const FitOptions o;
+  EXPECT_EQ(o.method, FitMethod::traj);
+  EXPECT_EQ(o.rest_weight, 0.3);
+  EXPECT_EQ(o.rest_tail, 0.5);
+}
+
+TEST(Fit, TrajWithRestWeightZeroIsTrajWithoutTail) {
+  const Trajectory d = read_demo("min-jerk.csv");
+  FitOptions zero, none;
+  zero.basis = none.basis = 10;
+  zero.rest_weight = 0;
+  none.rest_tail = 0;
+  const Dmp a = fit_dmp(d, zero), b = fit_dmp(d, none);
+  EXPECT_LE((a.w - b.w).cwiseAbs().maxCoeff(), 1e-9 * b.w.cwiseAbs().maxCoeff());
+}
+
+TEST(Fit, TheRestWeightTradesTheReproductionForTheTail) {
+  // Weighted least squares of two objectives (no ridge): as the tail's weight grows, the
+  // tail's error cannot grow and the demonstration's cannot shrink.
+  for (const char* name : {"joints-7dof-500hz.csv", "sine-ramp.csv"}) {
+    const Trajectory d = read_demo(name);
+    FitOptions o;
+    o.basis = 10;
+    o.ridge = 0;
+    double last_demo = -1, last_tail = -1;
+    for (double weight : {0.0, 0.1, 0.3, 1.0, 3.0}) {
+      o.rest_weight = weight;
+      const Dmp m = fit_dmp(d, o);
+      const Eigen::VectorXd all = rms_with_tail(m, d, 0.5, 1), demo = rms_with_tail(m, d, 0, 1);
+      const double rows = d.samples() + std::floor(0.5 * (d.samples() - 1) + 1e-9);
+      // Sums of squares over the demonstration and over the tail, summed over the DOFs.
+      const double demo_ss = demo.squaredNorm() * d.samples(),
+                   tail_ss = all.squaredNorm() * rows - demo_ss;
+      if (last_demo >= 0) {
+        EXPECT_GE(demo_ss, last_demo * (1 - 1e-6)) << name << " weight " << weight;
+        EXPECT_LE(tail_ss, last_tail * (1 + 1e-6) + 1e-18) << name << " weight " << weight;
+      }
+      last_demo = demo_ss;
+      last_tail = tail_ss;
+    }
+  }
+}
+
+TEST(Fit, TheDefaultReproducesTheShippedDemonstrationsWithinFivePercentOfLsAndLwr) {
+  // The issue-16 criterion at 10 basis functions against the fits in this library (ceres is
+  // in bench/fit-accuracy.sh): the default's worst rms/range over the DOFs is at most 1.05
+  // times the better of ls and lwr, and it holds g after tau no worse than 1.15 times ls.
+  for (const char* name : {"joints-7dof-500hz.csv", "min-jerk.csv", "noisy-5mm.csv",
+                           "overshoot.csv", "sine-ramp.csv"}) {
+    const Trajectory d = read_demo(name);
+    FitOptions def, ls, lwr;
+    def.basis = ls.basis = lwr.basis = 10;
+    ls.method = FitMethod::ls;
+    lwr.method = FitMethod::lwr;
+    const Dmp a = fit_dmp(d, def), b = fit_dmp(d, ls), c = fit_dmp(d, lwr);
+    EXPECT_LE(worst_relative_rms(a, d),
+              1.05 * std::min(worst_relative_rms(b, d), worst_relative_rms(c, d)))
+        << name;
+    const Eigen::VectorXd range = d.y.colwise().maxCoeff() - d.y.colwise().minCoeff();
+    const auto tail_error = [&](const Dmp& m) {  // rms of y - g over the 0.5 tau after tau
+      const Eigen::VectorXd all = rms_with_tail(m, d, 0.5, 1), demo = rms_with_tail(m, d, 0, 1);
+      const double rows = d.samples() + std::floor(0.5 * (d.samples() - 1) + 1e-9);
+      const Eigen::ArrayXd tail_ss =
+          all.array().square() * rows - demo.array().square() * d.samples();
+      return (tail_ss.max(0) / (rows - d.samples())).sqrt() / range.array();
+    };
+    EXPECT_LE(tail_error(a).maxCoeff(), 1.15 * tail_error(b).maxCoeff()) << name;
+  }
 }

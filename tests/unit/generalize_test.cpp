@@ -41,6 +41,7 @@ std::vector<Example> three_examples() {
 TEST(Generalize, WeightsAreTheKernelWeightedMeanOfThePerExampleFits) {
   GeneralizeOptions o;
   o.fit.constants.forcing_scale = ForcingScale::none;
+  o.fit.method = FitMethod::ls;  // the joint fit is ls's, whatever the default fit method
   o.bandwidth = 0.7;
   const std::vector<Example> examples = three_examples();
   const Generalizer g(examples, o);

@@ -147,8 +147,17 @@ Eigen::MatrixXd fit_traj(const Trajectory& demo, Eigen::Index tail, const FitOpt
   const int unknowns = n + (moving ? 1 : 0);
   const auto responses = s.middleCols(2, unknowns);  // v_1..v_N, then z0
   Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(unknowns, unknowns);
-  normal.selfadjointView<Eigen::Lower>().rankUpdate(responses.transpose());
-  const Eigen::MatrixXd rhs = responses.transpose() * r;
+  Eigen::MatrixXd rhs;
+  if (options.rest_weight == 1 || tail == 0) {
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(responses.transpose());
+    rhs = responses.transpose() * r;
+  } else {  // sum over the samples + rest_weight * sum over the tail
+    const auto demo_rows = responses.topRows(samples), tail_rows = responses.bottomRows(tail);
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(demo_rows.transpose());
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(tail_rows.transpose(), options.rest_weight);
+    rhs = demo_rows.transpose() * r.topRows(samples) +
+          options.rest_weight * (tail_rows.transpose() * r.bottomRows(tail));
+  }
   // The ridge on the weights only: lambda = ridge * trace(S_v^T S_v) / N, as for ls.
   const double lambda = options.ridge * normal.diagonal().head(n).sum() / n;
   if (!std::isfinite(lambda))
@@ -346,6 +355,8 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
 
   if (!(options.rest_tail >= 0 && options.rest_tail <= 10))
     throw_usage("the rest tail must be from 0 to 10 (times tau)");
+  if (!(options.rest_weight >= 0 && options.rest_weight <= 1e6))
+    throw_usage("the rest tail's weight must be from 0 to 1e6");
   dmp.yd0 = initial_velocity(demo, options);
   if (options.method == FitMethod::traj) {
     const Eigen::MatrixXd v =

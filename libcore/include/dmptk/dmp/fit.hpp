@@ -20,9 +20,9 @@
 //          linear in the parameters, y(t_j) = a_j y0 + c_j g + sum_k S_jk v_k
 //          (v = amplitude * w), with a, c, S the responses of the discrete integrator
 //          itself to each parameter. With y0 and g fixed, the weights minimising
-//          sum_j |y(t_j) - y_j|^2 (rest tail: y = g) + lambda |v|^2 are one linear
-//          problem, with lambda = ridge * trace(S^T S) / N as for ls. No derivatives
-//          of the demonstration are needed.
+//          sum_j |y(t_j) - y_j|^2 + rest_weight sum_tail |y(t_j) - g|^2 + lambda |v|^2
+//          are one linear problem, with lambda = ridge * trace(S^T S) / N as for ls (S^T S
+//          with the tail's weight). No derivatives of the demonstration are needed. The default.
 #pragma once
 
 #include "dmptk/core/differentiate.hpp"
@@ -41,13 +41,17 @@ enum class RobustLoss { none, huber, cauchy };
 struct FitOptions {
   int basis = 25;
   DmpConstants constants;
-  FitMethod method = FitMethod::ls;
+  FitMethod method = FitMethod::traj;
   double ridge = 1e-9;
   DifferentiatorOptions differentiator;
   RobustLoss loss = RobustLoss::huber;
   double loss_scale = -1;  // in position units; < 0: 1.345 (Huber) or 2.385 (Cauchy) robust sigmas
   int max_iterations = 100;
   double rest_tail = 0.5;  // fraction of tau; 0: none
+  // traj: the weight of each rest-tail sample's squared error against a demonstration
+  // sample's (1: all alike). The other methods ignore it. 0.3: the smallest tail error that
+  // keeps traj the best reproduction at 10 basis (bench/fit-accuracy.sh, bench/README.md).
+  double rest_weight = 0.3;
   // The demonstration starts moving (the DMP gets yd0) when some DOF's initial velocity
   // |yd(0)| tau is at least rest_speed times its range; else it starts at rest.
   double rest_speed = 0.01;
