@@ -1,7 +1,8 @@
 #!/bin/sh
 # Ball-in-a-cup from a single demonstration with PoWER alone (issue 6; the
 # setting of Kober & Peters): each demonstration of data/cup-db (short, long)
-# is fitted with 15 basis functions per DOF (x, z: 30 weights + 2 goals +
+# is fitted (ls, as measured in bench/README.md) with 15 basis functions per DOF (x, z: 30
+# weights + 2 goals +
 # tau = 33 parameters; the paper's 32 values per trajectory plus tau), then
 # power-learn with its default exploration, the ball's closest approach to
 # the cup (cup-sim(1)) as the error and a sharp reward (as Kober & Peters'
@@ -21,7 +22,7 @@ budget=${BUDGET:-1000}
 printf '%-6s %6s %8s %8s %8s %8s %6s %9s\n' demo runs caught mean sd median max 'not caught'
 for demo in 1:short 2:long; do
   id=${demo%%:*} name=${demo#*:}
-  dmp-fit --basis 15 < "$root/data/cup-db/examples/$id.csv" > "$scratch/start.dmp"
+  dmp-fit --method ls --basis 15 < "$root/data/cup-db/examples/$id.csv" > "$scratch/start.dmp"
   seed=1
   while [ "$seed" -le "$seeds" ]; do
     power-learn -q --target closest=0 --reward-scale 0.01 --success caught --env cup-sim --seed "$seed" --max-rollouts "$budget" \

@@ -20,8 +20,9 @@ for demo in min-jerk overshoot sine-ramp joints-7dof-500hz; do
   check "$d/$demo.csv" "$d/$demo.csv"
 done
 check "$d/noisy-5mm.truth.csv" "$d/noisy-5mm.csv" --method ceres
-# The 1 % bound must be able to fail: plain least squares on the noisy data misses it.
-if dmp-fit < "$d/noisy-5mm.csv" | dmp-run | traj-compare "$d/noisy-5mm.truth.csv" /dev/stdin 1 > /dev/null; then
+# The 1 % bound must be able to fail: ls (forcing-term least squares) on the noisy data
+# misses it (the default traj, 0.8 %, does not).
+if dmp-fit --method ls < "$d/noisy-5mm.csv" | dmp-run | traj-compare "$d/noisy-5mm.truth.csv" /dev/stdin 1 > /dev/null; then
   echo "FAIL: ls on noisy data unexpectedly within 1 %"; fail=1
 fi
 exit $fail

@@ -27,7 +27,7 @@ for target in "2.5 0.25" "2.1 0.1" "3.0 0.4"; do
     case "$verdict" in ok*) ;; *) fail=1 ;; esac
   done
 done
-dmp-fit --basis 15 "$DMPTK_SOURCE/data/cup-db/examples/1.csv" > short.dmp
+dmp-fit --method ls --basis 15 "$DMPTK_SOURCE/data/cup-db/examples/1.csv" > short.dmp
 power-learn -q --target closest=0 --reward-scale 0.01 --success caught --env cup-sim --seed 1 -o caught.dmp < short.dmp
 caught=$(dmp-run caught.dmp | cup-sim | awk -F, 'NR == 3 { print $1 }')
 rollouts=$(sed -n 's/^# rollouts=//p' caught.dmp)

@@ -375,7 +375,7 @@ TEST(Fit, TheDefaultReproducesTheShippedDemonstrationsWithinFivePercentOfLsAndLw
               1.05 * std::min(worst_relative_rms(b, d), worst_relative_rms(c, d)))
         << name;
     const Eigen::VectorXd range = d.y.colwise().maxCoeff() - d.y.colwise().minCoeff();
-    const auto tail_error = [&](const Dmp& m) {  // rms of y - g over the 0.5 tau after tau
+    const auto tail_error = [&](const Dmp& m) -> Eigen::ArrayXd {  // rms of y - g after tau
       const Eigen::VectorXd all = rms_with_tail(m, d, 0.5, 1), demo = rms_with_tail(m, d, 0, 1);
       const double rows = d.samples() + std::floor(0.5 * (d.samples() - 1) + 1e-9);
       const Eigen::ArrayXd tail_ss =
