@@ -33,6 +33,7 @@ add_library(dmptk SHARED
   src/learn/policy_search.cpp
   src/learn/power.cpp
   src/learn/rollout_log.cpp
+  src/learn/subspace_model.cpp
   src/learn/search.cpp
   src/learn/target.cpp
 )

@@ -1,5 +1,5 @@
 // power-learn: stage 3 (section IV): reinforcement learning of the DMP's
-// parameters theta themselves, by PoWER (eq. 13) or CMA-ES.
+// parameters theta themselves, by PoWER (eq. 13), CMA-ES or a model-based local step.
 #include "common/cli.hpp"
 #include "common/learner.hpp"
 #include "dmptk/core/table_io.hpp"
@@ -19,7 +19,8 @@ CMD's outcome meets the target; write the best movement as a dmp row.
 
 %ROLLOUT%      --reward-scale S     the reward of error e is exp(-e/S) (inverse: 1/(1+e/S)),
                            always positive (default 1)
-  -m, --method M           power (default, eq. 13) or cmaes
+  -m, --method M           power (default, eq. 13), cmaes or model (a trust-region
+                           Gauss-Newton step on a local linear model of the outcome)
   -l, --learn G[,G...]     the parameter groups learned: w (shape weights), g
                            (goals), tau, or a parameter of the movement such as
                            release (default w,g,tau)
@@ -34,6 +35,12 @@ CMD's outcome meets the target; write the best movement as a dmp row.
                            mean, made at once with --jobs (default 1, the paper's)
       --rollouts-per-update K  the same as --batch K
       --population L       CMA-ES: candidates per generation (default 4+3 ln n)
+      --directions K       model: random directions of the subspace at first, and
+                           added at each stall (default 34; at most n)
+      --probe H            model: probe length, times sigma (default 8)
+      --radius R           model: first trust radius, times sigma (default 8)
+      --widen N            model: failed steps in a row before the subspace
+                           widens (default 2)
   -s, --seed N             seed of the exploration (default 1)
       --precision E        stop when the error is at most E (default 0.01)
       --tolerance C[+C...]=T[,...]  stop instead when every group of target
@@ -72,7 +79,11 @@ int main(int argc, char** argv) {
       per_update,
       batch,
       population,
-      tolerance
+      tolerance,
+      directions,
+      probe,
+      radius,
+      widen
     };
     using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code,
         cli::binary_code;
@@ -88,6 +99,10 @@ int main(int argc, char** argv) {
                                    {"batch", required_argument, nullptr, batch},
                                    {"rollouts-per-update", required_argument, nullptr, per_update},
                                    {"population", required_argument, nullptr, population},
+                                   {"directions", required_argument, nullptr, directions},
+                                   {"probe", required_argument, nullptr, probe},
+                                   {"radius", required_argument, nullptr, radius},
+                                   {"widen", required_argument, nullptr, widen},
                                    {"seed", required_argument, nullptr, 's'},
                                    {"precision", required_argument, nullptr, precision_code},
                                    {"success", required_argument, nullptr, success_code},
@@ -100,7 +115,7 @@ int main(int argc, char** argv) {
                                    {"help", no_argument, nullptr, 'h'},
                                    {"version", no_argument, nullptr, 'V'}});
     longs.push_back({nullptr, 0, nullptr, 0});
-    std::vector<std::string> power_only, cmaes_only;  // given options of one method
+    std::vector<std::string> power_only, cmaes_only, model_only;  // given options of one method
     opterr = 0;
     for (int c; (c = getopt_long(argc, argv, ":t:e:j:m:l:s:o:qhV", longs.data(), nullptr)) != -1;) {
       const char* name = nullptr;
@@ -109,12 +124,14 @@ int main(int argc, char** argv) {
       if (c == decay || c == adapt || c == clip || c == best || c == per_update || c == batch)
         power_only.emplace_back(name);
       if (c == population) cmaes_only.emplace_back(name);
+      if (c == directions || c == probe || c == radius || c == widen) model_only.emplace_back(name);
       if (run.handle(c, optarg)) continue;
       switch (c) {
         case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
         case 'm':
           learn.method =
-              static_cast<PolicyMethod>(cli::parse_choice("--method", optarg, {"power", "cmaes"}));
+              static_cast<PolicyMethod>(
+              cli::parse_choice("--method", optarg, {"power", "cmaes", "model"}));
           break;
         case 'l': groups = cli::parse_names("--learn", optarg); break;
         case sigma:
@@ -145,6 +162,12 @@ int main(int argc, char** argv) {
         case population:
           learn.population = cli::parse_int("--population", optarg, 2, 1000000);
           break;
+        case directions:
+          learn.model.directions = cli::parse_int("--directions", optarg, 1, 1000000);
+          break;
+        case probe: learn.model.probe = cli::parse_positive("--probe", optarg); break;
+        case radius: learn.model.radius = cli::parse_positive("--radius", optarg); break;
+        case widen: learn.model.stall = cli::parse_int("--widen", optarg, 1, 1000000); break;
         case 's': learn.seed = cli::parse_seed("--seed", optarg); break;
         case tolerance:
           tolerance_text = optarg;
@@ -158,10 +181,12 @@ int main(int argc, char** argv) {
       }
     }
     Target target = run.rollout.target();
-    if (learn.method == PolicyMethod::power && !cmaes_only.empty())
+    if (learn.method != PolicyMethod::cmaes && !cmaes_only.empty())
       throw_usage("--" + cmaes_only[0] + " is an option of --method cmaes");
-    if (learn.method == PolicyMethod::cmaes && !power_only.empty())
+    if (learn.method != PolicyMethod::power && !power_only.empty())
       throw_usage("--" + power_only[0] + " is an option of --method power");
+    if (learn.method != PolicyMethod::model && !model_only.empty())
+      throw_usage("--" + model_only[0] + " is an option of --method model");
     if (learn.power.adapt_variance && learn.power.decay != 1)
       throw_usage("--decay and --adapt-variance are two schedules of sigma; give one");
     if (!learn.power.adapt_variance &&

@@ -10,7 +10,12 @@
 namespace dmptk {
 
 const char* to_string(PolicyMethod method) {
-  return method == PolicyMethod::power ? "power" : "cmaes";
+  switch (method) {
+    case PolicyMethod::power: return "power";
+    case PolicyMethod::cmaes: return "cmaes";
+    case PolicyMethod::model: return "model";
+  }
+  return "?";
 }
 
 double default_sigma_fraction(const std::string& group) {
@@ -47,10 +52,11 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Se
   };
   // Runs theta, and leaves it as executed (tau and release within their limits): that is what is
   // logged and kept.
+  Search::Trial last;  // the last run()'s
   auto run = [&](Eigen::VectorXd& theta, const char* what) {
     layout.set(theta, dmp);
     theta = layout.get(dmp);
-    const Search::Trial r = search.roll_out(theta, dmp, what);
+    const Search::Trial r = last = search.roll_out(theta, dmp, what);
     return std::pair{r.error, reward_of(r)};
   };
   // The candidate theta, as it will be executed.
@@ -95,6 +101,27 @@ PolicySearchResult search_policy(const Dmp& start, const ThetaLayout& layout, Se
     }
     best.updates = power.updates();
     theta = power.mean();
+  } else if (o.method == PolicyMethod::model) {
+    // The residual sqrt(w) (o - t) over the target's columns: its norm is the error.
+    const Target& target = search.target();
+    auto residual = [&](const Search::Trial& t) -> Eigen::VectorXd {
+      return target.weights.cwiseSqrt().cwiseProduct(search.targeted(t.outcome) - target.values);
+    };
+    SubspaceModel model(theta0, sigma, residual(last), o.model, o.seed);
+    while (!search.done()) {
+      std::vector<Search::Candidate> batch;
+      for (const Eigen::VectorXd& theta : model.propose())
+        batch.push_back(candidate(theta, model.probing() ? "probe" : "step"));
+      const std::vector<Search::Trial> trials = search.roll_out_batch(batch);
+      std::vector<Eigen::VectorXd> thetas, residuals;
+      for (std::size_t k = 0; k < trials.size(); ++k) {
+        thetas.push_back(batch[k].parameters);
+        residuals.push_back(residual(trials[k]));
+      }
+      model.tell(thetas, residuals);
+    }
+    best.updates = model.updates();
+    return result();
   } else {
     Cmaes cmaes(theta0, sigma, 1.0, o.population, o.seed);
     while (!search.done() && search.rollouts() < search.max_rollouts() - 1) {

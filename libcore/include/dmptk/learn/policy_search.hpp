@@ -1,15 +1,16 @@
 // Stage 3 (section IV): reinforcement learning of theta itself, outside the
 // manifold of the examples, by PoWER (eq. 13; the paper's choice) or CMA-ES
-// (our baseline). Roll-out 1 is the start as given; then one exploration per
+// (our baseline), or a model-based local step (subspace_model.hpp, ours). Roll-out 1 is the start as given; then one exploration per
 // roll-out; when the budget ends without reaching the goal, its last roll-out
 // is the learner's mean (PoWER's theta_m, CMA-ES's m) without exploration
-// noise. The result is the best theta executed, and its error is that
+// noise (the model has no mean: it steps until the budget ends). The result is the best theta executed, and its error is that
 // execution's.
 #pragma once
 
 #include "dmptk/dmp/theta.hpp"
 #include "dmptk/learn/power.hpp"
 #include "dmptk/learn/search.hpp"
+#include "dmptk/learn/subspace_model.hpp"
 
 #include <cstdint>
 #include <string>
@@ -18,7 +19,7 @@
 
 namespace dmptk {
 
-enum class PolicyMethod { power, cmaes };
+enum class PolicyMethod { power, cmaes, model };
 const char* to_string(PolicyMethod method);
 
 // Exploration sigma of a group as a fraction of its scale (ThetaLayout::scale).
@@ -34,6 +35,7 @@ struct PolicySearchOptions {
   PowerOptions power;
   int rollouts_per_update = 1;  // PoWER
   int population = 0;           // CMA-ES's lambda; 0: 4 + floor(3 ln n)
+  ModelOptions model;           // the model
   std::uint64_t seed = 1;
 };
 
