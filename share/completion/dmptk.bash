@@ -133,7 +133,7 @@ e env cmd
 - env-timeout value
 - env-restart value
 j jobs value
-m method one:power,cmaes
+m method one:power,cmaes,model
 l learn list:w,g,tau,release
 - sigma keys:w,g,tau,release
 - decay value
@@ -143,6 +143,10 @@ l learn list:w,g,tau,release
 - batch value
 - rollouts-per-update value
 - population value
+- directions value
+- probe value
+- radius value
+- widen value
 s seed value
 - precision value
 - tolerance value

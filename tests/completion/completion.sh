@@ -242,7 +242,7 @@ expect 'dmp-generalize --forcing-scale=a' amplitude
 expect 'manifold-learn --method ' secant const fd
 expect 'manifold-learn --reward ' exp inverse
 expect 'manifold-learn --kernel t' tricube
-expect 'power-learn --method ' power cmaes
+expect 'power-learn --method ' power cmaes model
 expect 'power-learn -m c' cmaes
 expect 'power-learn --reward=' exp inverse
 expect 'power-learn --learn w,t' w,tau
