@@ -73,7 +73,7 @@ one_target() {  # i x y o: the RUNS' learning runs, a file each: learner rollout
   a=$(awk -v a="$angle" -v o="$o" 'BEGIN { printf "%.6f", a + o }')
   nearest=$(awk -F, -v x="$x" -v y="$y" '/^[0-9]/ { d = ($2 - x) ^ 2 + ($3 - y) ^ 2; if (best == "" || d < best) { best = d; id = $1 } }
                                           END { print id }' "$s/db/index.csv")
-  dmp-fit --basis 10 < "$s/db/examples/$nearest.csv" > "$s/demo-$i.dmp"
+  dmp-fit --method ls --basis 10 < "$s/db/examples/$nearest.csv" > "$s/demo-$i.dmp"
   for run in $runs; do
     method=${run%%:*} start=${run#*:} extra=
     [ "$method" = model ] && extra=$model
