@@ -961,6 +961,7 @@ may change between steps.)")
                                                      initial, search, learn);
           out.dmp = r.dmp;
           cli::add_learned_metadata(out.dmp, r.error, r.reached, r.rollouts, r.updates);
+          cli::add_result_metadata(out.dmp, search);
           std::string q_text;
           for (Eigen::Index i = 0; i < r.query.size(); ++i)
             q_text += (i ? "," : "") + format_number(r.query[i]);
@@ -1051,11 +1052,12 @@ a dict column -> value (or a sequence, with columns=[...]); it is called in this
           out.dmp = r.dmp;
           std::erase_if(out.dmp.extra_metadata, [](const auto& kv) {  // stale: the start's
             for (const char* key : {"learned_error", "reached", "rollouts", "updates", "method",
-                                    "mean_error", "query"})
+                                    "mean_error", "query", "repeats", "spread", "outcome"})
               if (kv.first == key) return true;
             return false;
           });
           cli::add_learned_metadata(out.dmp, r.error, r.reached, r.rollouts, r.updates);
+          cli::add_result_metadata(out.dmp, search);
           out.dmp.extra_metadata.emplace_back("method", m);
           if (r.mean_error >= 0)
             out.dmp.extra_metadata.emplace_back("mean_error", format_number(r.mean_error));

@@ -103,6 +103,7 @@ e env cmd
 - env-timeout value
 - env-restart value
 j jobs value
+- repeats value
 m method one:secant,const,fd
 - step one:newton,fixed,decaying
 - stop-on-update -
@@ -134,6 +135,7 @@ e env cmd
 - env-timeout value
 - env-restart value
 j jobs value
+- repeats value
 m method one:power,cmaes,model
 l learn list:w,g,tau,release
 - sigma keys:w,g,tau,release

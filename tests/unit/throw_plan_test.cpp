@@ -46,8 +46,9 @@ TEST(Pa10, JointsAndLimitsAreTheDocumentedOnes) {
   const Chain chain = Chain::load(pa10_path());
   ASSERT_EQ(chain.dof(), 7);
   const char* names[] = {"s1", "s2", "s3", "e1", "e2", "w1", "w2"};
-  const double limit_deg[] = {177, 91, 174, 137, 255, 165, 255};
-  const double velocity[] = {1.0, 3.5, 2.0, 3.5, 2 * M_PI, 2 * M_PI, 2 * M_PI};
+  // Choreonoid's PA10.body and NTUA's PA-10 package (pa10.urdf's comment); s2 and e1 raised.
+  const double limit_deg[] = {177, 94, 174, 137, 255, 165, 255};
+  const double velocity[] = {1.0, 3.5, 2.0, 3.5, 2.0, 2 * M_PI, 2 * M_PI};
   for (int j = 0; j < 7; ++j) {
     EXPECT_EQ(chain.joint_names()[static_cast<std::size_t>(j)], names[j]);
     EXPECT_NEAR(chain.joint(j).upper, limit_deg[j] * deg, 1e-4) << names[j];

@@ -192,21 +192,23 @@ Run::Run(const LearnerOptions& o, Target target, Goal goal,
                                      std::move(parameter_names), std::move(log), std::move(search));
 }
 
-void Run::add_result_metadata(Dmp& learned) const {
-  const Search::Best& best = search_->best();
+void add_result_metadata(Dmp& learned, const Search& search) {
+  const Search::Best& best = search.best();
   if (best.outcome.size() > 0) {
     std::string text;
-    for (std::size_t c = 0; c < search_->outcome_columns().size(); ++c)
+    for (std::size_t c = 0; c < search.outcome_columns().size(); ++c)
       text.append(c ? "," : "")
-          .append(search_->outcome_columns()[c])
+          .append(search.outcome_columns()[c])
           .append("=")
           .append(format_number(best.outcome[static_cast<Eigen::Index>(c)]));
     learned.extra_metadata.emplace_back("outcome", text);
   }
-  if (search_->repeats() == 1) return;
-  learned.extra_metadata.emplace_back("repeats", std::to_string(search_->repeats()));
-  learned.extra_metadata.emplace_back("spread", format_number(search_->best().spread));
+  if (search.repeats() == 1) return;
+  learned.extra_metadata.emplace_back("repeats", std::to_string(search.repeats()));
+  learned.extra_metadata.emplace_back("spread", format_number(best.spread));
 }
+
+void Run::add_result_metadata(Dmp& learned) const { cli::add_result_metadata(learned, *search_); }
 
 std::string Run::repeat_summary() const {
   if (search_->repeats() == 1) return "";

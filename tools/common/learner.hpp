@@ -81,6 +81,10 @@ class Run {
   std::unique_ptr<Search> search_;
 };
 
+// The result's measured outcome (outcome; with repeats, repeats and spread), appended: what
+// the tools and the Python bindings write after add_learned_metadata.
+void add_result_metadata(Dmp& learned, const Search& search);
+
 // The learned movement's metadata (learned_error, reached, rollouts, updates), appended.
 void add_learned_metadata(Dmp& learned, double error, bool reached, long rollouts, long updates);
 
