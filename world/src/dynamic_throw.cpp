@@ -17,28 +17,11 @@ namespace dmptk {
 namespace {
 
 using mujoco::DataPtr;
+using mujoco::hermite;
+using mujoco::hermite_rate;
+using mujoco::id;
 using mujoco::load;
 using mujoco::ModelPtr;
-
-int id(const mjModel* m, int type, const std::string& name) {
-  const int i = mj_name2id(m, type, name.c_str());
-  if (i < 0) throw_data("", "internal: MuJoCo model without '" + name + "'");
-  return i;
-}
-
-// Cubic Hermite interpolant on one step of length h: value at u in [0, 1] and
-// its derivative in time.
-double hermite(double u, double h, double y0, double v0, double y1, double v1) {
-  const double u2 = u * u, u3 = u2 * u;
-  return (2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * h * v0 + (3 * u2 - 2 * u3) * y1 +
-         (u3 - u2) * h * v1;
-}
-double hermite_rate(double u, double h, double y0, double v0, double y1, double v1) {
-  const double u2 = u * u;
-  return ((6 * u2 - 6 * u) * (y0 - y1) + (3 * u2 - 4 * u + 1) * h * v0 +
-          (3 * u2 - 2 * u) * h * v1) /
-         h;
-}
 
 // The motion's ball after the release from the flight (linear between its
 // steps; at the crossing it ends), then the flight's remaining steps.

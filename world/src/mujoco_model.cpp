@@ -32,4 +32,10 @@ ModelPtr load(const std::string& xml, const std::string& name, const std::string
   return m;
 }
 
+int id(const mjModel* m, int type, const std::string& name) {
+  const int i = mj_name2id(m, type, name.c_str());
+  if (i < 0) throw_data("", "internal: MuJoCo model without '" + name + "'");
+  return i;
+}
+
 }  // namespace dmptk::mujoco

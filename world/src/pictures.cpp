@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 namespace dmptk {
 
@@ -221,6 +222,34 @@ std::string cup_mjcf(const CupWorld& w) {
   return out.str();
 }
 
+namespace {
+
+// The frames of each roll-out and the camera (the given one, or one that sees every sample's
+// cup and ball): what the 2-D and the 3-D cup's strips share. `at3` gives a sample's cup and
+// ball in 3-D.
+template <class Sample, class Mix, class At3>
+std::pair<std::vector<std::vector<Sample>>, ViewCamera> cup_frames(
+    const std::vector<std::vector<Sample>>& rollouts, const PictureOptions& o,
+    const CupWorld& world, double fovy, Mix mix, At3 at3) {
+  std::vector<std::vector<Sample>> frames;
+  for (const auto& r : rollouts) {
+    frames.emplace_back();
+    for (const double t : frame_times(r.front().t, r.back().t, o.frames))
+      frames.back().push_back(at_time(r, t, mix));
+  }
+  if (o.camera) return {std::move(frames), *o.camera};
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& r : rollouts)
+    for (const Sample& s : r) {
+      const auto [cup, ball] = at3(s);
+      add_cup_extent(points, world, cup, ball);
+    }
+  return {std::move(frames), fit_camera(points, o.azimuth.value_or(90), o.elevation.value_or(-8),
+                                        fovy, static_cast<double>(o.width) / o.height)};
+}
+
+}  // namespace
+
 RgbImage cup_picture(const CupWorld& world, const std::vector<std::vector<CupSample>>& rollouts,
                      const PictureOptions& o) {
   check(o);
@@ -229,22 +258,10 @@ RgbImage cup_picture(const CupWorld& world, const std::vector<std::vector<CupSam
   const int cx = renderer.qpos_address("cup_x"), cz = renderer.qpos_address("cup_z"),
             bx = renderer.qpos_address("ball_x"), bz = renderer.qpos_address("ball_z");
   auto to3 = [](const Eigen::Vector2d& p) { return Eigen::Vector3d(p.x(), 0, p.y()); };
-  std::vector<std::vector<CupSample>> frames;
-  for (const auto& r : rollouts) {
-    frames.emplace_back();
-    for (const double t : frame_times(r.front().t, r.back().t, o.frames))
-      frames.back().push_back(at_time(r, t, mix_cup));
-  }
-  ViewCamera camera;
-  if (o.camera) {
-    camera = *o.camera;
-  } else {
-    std::vector<Eigen::Vector3d> points;
-    for (const auto& r : rollouts)
-      for (const CupSample& s : r) add_cup_extent(points, world, to3(s.cup), to3(s.ball));
-    camera = fit_camera(points, o.azimuth.value_or(90), o.elevation.value_or(-8), renderer.fovy(),
-                        static_cast<double>(o.width) / o.height);
-  }
+  const auto [frames, camera] =
+      cup_frames(rollouts, o, world, renderer.fovy(), mix_cup, [&](const CupSample& s) {
+        return std::pair{to3(s.cup), to3(s.ball)};
+      });
   std::vector<RgbImage> images;
   for (std::size_t i = 0; i < rollouts.size(); ++i)
     for (const CupSample& s : frames[i]) {
@@ -273,22 +290,10 @@ RgbImage cup_picture(const MujocoCupWorld& world,
   SceneRenderer renderer(cup_mjcf(world, true), o.width, o.height);
   const int cx = renderer.qpos_address("cup_x"), cz = renderer.qpos_address("cup_z"),
             ball = renderer.qpos_address("ball");
-  std::vector<std::vector<MujocoCupSample>> frames;
-  for (const auto& r : rollouts) {
-    frames.emplace_back();
-    for (const double t : frame_times(r.front().t, r.back().t, o.frames))
-      frames.back().push_back(at_time(r, t, mix_cup3));
-  }
-  ViewCamera camera;
-  if (o.camera) {
-    camera = *o.camera;
-  } else {
-    std::vector<Eigen::Vector3d> points;
-    for (const auto& r : rollouts)
-      for (const MujocoCupSample& s : r) add_cup_extent(points, c, s.cup, s.ball);
-    camera = fit_camera(points, o.azimuth.value_or(90), o.elevation.value_or(-8), renderer.fovy(),
-                        static_cast<double>(o.width) / o.height);
-  }
+  const auto [frames, camera] =
+      cup_frames(rollouts, o, c, renderer.fovy(), mix_cup3, [](const MujocoCupSample& s) {
+        return std::pair{s.cup, s.ball};
+      });
   std::vector<RgbImage> images;
   for (std::size_t i = 0; i < rollouts.size(); ++i)
     for (const MujocoCupSample& s : frames[i]) {

@@ -108,7 +108,7 @@ std::vector<Search::Trial> Search::execute(const std::vector<Candidate>& candida
     take(std::move(*logged), true);
   }
   if (done_ || next == limit) return trials;
-  // A movement executed again is integrated once.
+  // A movement executed again (--repeats) is integrated once; one executed once is not copied.
   std::vector<std::optional<Table>> integrated(candidates.size());
   std::vector<std::function<Table()>> tables;
   tables.reserve(static_cast<std::size_t>(limit - next));
@@ -117,10 +117,12 @@ std::vector<Search::Trial> Search::execute(const std::vector<Candidate>& candida
   for (long i = next; i < limit; ++i) {
     const long number = rollouts_ + 1 + (i - next);
     const auto k = static_cast<std::size_t>(i / repeats);
-    tables.emplace_back([this, &dmp = candidates[k].dmp, &table = integrated[k], number] {
-      if (!table) table = trajectory(dmp, number);
-      return *table;
-    });
+    tables.emplace_back(
+        [this, &dmp = candidates[k].dmp, &table = integrated[k], number, repeats]() -> Table {
+          if (repeats == 1) return trajectory(dmp, number);
+          if (!table) table = trajectory(dmp, number);
+          return *table;
+        });
     movements.push_back(
         Movement{number, candidates[k].parameters, parameter_names_, tables.back()});
   }
