@@ -2,9 +2,9 @@
 
 Dynamic movement primitives (fit, roll-out, the step interface), the example
 database and its generalization, and the learners (learning on the manifold,
-PoWER, CMA-ES) with a Python function as the environment.  The whole API, with
-an example per call, is in doc/python.md (installed as
-share/doc/dmptk/python.md).
+PoWER, CMA-ES, the model-based step) with a Python function as the
+environment.  The whole API, with an example per call, is in doc/python.md
+(installed as share/doc/dmptk/python.md).
 
 Tables are numpy arrays without a copy: ``table.data`` and
 ``numpy.asarray(table)`` view the table's own storage.  ``table.to_pandas()``

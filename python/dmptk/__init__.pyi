@@ -86,8 +86,8 @@ class Dmp:
 def read_dmps(path: str) -> list[Dmp]: ...
 def write_dmps(path: str, dmps: Sequence[Dmp], binary: bool = ...) -> None: ...
 
-def fit(demo: Union[Table, Trajectory], method: str = ..., loss: str = ...,
-        loss_scale: float = ..., max_iterations: int = ..., *, basis: int = ...,
+def fit(demo: Union[Table, Trajectory], method: str = ..., rest_weight: float = ...,
+        loss: str = ..., loss_scale: float = ..., max_iterations: int = ..., *, basis: int = ...,
         alpha_z: float = ..., beta_z: Optional[float] = ..., alpha_x: float = ...,
         width_scale: float = ..., forcing_scale: str = ..., ridge: float = ...,
         window: int = ..., rest_tail: float = ...) -> Dmp: ...
@@ -177,25 +177,33 @@ class LearnResult:
     @property
     def query(self) -> Optional[npt.NDArray[np.float64]]: ...
     @property
+    def stalled(self) -> bool: ...
+    @property
     def mean_error(self) -> float: ...
 
 def manifold_learn(db: Union[Database, str], target: Mapping[str, float], env: Environment,
-                   method: str = ..., precision: float = ..., success: Optional[str] = ...,
-                   max_rollouts: int = ..., rate: float = ..., perturbation: float = ...,
+                   method: str = ..., step: str = ..., stop_on_update: bool = ...,
+                   precision: float = ..., tolerance: Optional[str] = ...,
+                   success: Optional[str] = ..., max_rollouts: int = ...,
+                   stall: Optional[int] = ..., stall_fraction: Optional[float] = ...,
+                   rate: Optional[float] = ..., perturbation: float = ...,
                    start: Optional[npt.ArrayLike] = ..., dt: Optional[float] = ...,
                    weights: Optional[Mapping[str, float]] = ..., reward: str = ...,
-                   log: Optional[str] = ..., resume: Optional[str] = ...,
-                   columns: Sequence[str] = ..., kernel: str = ..., bandwidth: float = ...,
-                   gp_prior: float = ..., **model: Any) -> LearnResult: ...
+                   repeats: int = ..., log: Optional[str] = ..., resume: Optional[str] = ...,
+                   log_section: Optional[str] = ..., columns: Sequence[str] = ...,
+                   kernel: str = ..., bandwidth: float = ..., gp_prior: float = ...,
+                   **model: Any) -> LearnResult: ...
 def power_learn(start: Dmp, target: Mapping[str, float], env: Environment, method: str = ...,
                 learn: Sequence[str] = ..., sigma: Optional[Mapping[str, float]] = ...,
-                decay: float = ..., adapt_variance: bool = ...,
-                sigma_clip: Optional[Tuple[float, float]] = ..., best: int = ...,
-                rollouts_per_update: int = ..., population: int = ..., seed: int = ...,
-                precision: float = ..., tolerance: Optional[str] = ...,
-                success: Optional[str] = ..., max_rollouts: int = ...,
-                dt: Optional[float] = ..., reward_scale: float = ...,
+                decay: Optional[float] = ..., adapt_variance: bool = ...,
+                sigma_clip: Optional[Tuple[float, float]] = ..., best: Optional[int] = ...,
+                batch: Optional[int] = ..., rollouts_per_update: Optional[int] = ...,
+                population: Optional[int] = ..., directions: Optional[int] = ...,
+                probe: Optional[float] = ..., radius: Optional[float] = ...,
+                widen: Optional[int] = ..., seed: int = ..., precision: float = ...,
+                tolerance: Optional[str] = ..., success: Optional[str] = ...,
+                max_rollouts: int = ..., dt: Optional[float] = ..., reward_scale: float = ...,
                 weights: Optional[Mapping[str, float]] = ..., reward: str = ...,
-                log: Optional[str] = ..., resume: Optional[str] = ...,
-                columns: Sequence[str] = ...) -> LearnResult: ...
+                repeats: int = ..., log: Optional[str] = ..., resume: Optional[str] = ...,
+                log_section: Optional[str] = ..., columns: Sequence[str] = ...) -> LearnResult: ...
 def serve(env: Environment, columns: Sequence[str] = ...) -> int: ...

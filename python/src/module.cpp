@@ -32,6 +32,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -154,14 +155,20 @@ int choice(std::string_view name, const std::string& value,
            const std::vector<std::string_view>& choices) {
   for (std::size_t i = 0; i < choices.size(); ++i)
     if (choices[i] == value) return static_cast<int>(i);
-  std::string list;
-  for (std::size_t i = 0; i < choices.size(); ++i)
-    list += std::string(i ? (i + 1 == choices.size() ? " or " : ", ") : "") + "'" +
-            std::string(choices[i]) + "'";
+  std::string list;  // as the tools' cli::parse_choice says it
+  for (std::size_t i = 0; i < choices.size(); ++i) list.append(i ? "|" : "").append(choices[i]);
   throw_usage(std::string(name) + " must be " + list + ", not '" + value + "'");
 }
 double positive(std::string_view name, double v) {
-  if (!(v > 0) || !std::isfinite(v)) throw_usage(std::string(name) + " must be positive");
+  if (!(v > 0) || !std::isfinite(v))
+    throw_usage(std::string(name) + " must be positive, not " + format_number(v));
+  return v;
+}
+// A whole number from min to max, as the tools' cli::parse_int and its message.
+long whole(std::string_view name, long v, long min, long max) {
+  if (v < min || v > max)
+    throw_usage(std::string(name) + " must be a whole number from " + std::to_string(min) + " to " +
+                std::to_string(max) + ", not " + std::to_string(v));
   return v;
 }
 
@@ -175,9 +182,7 @@ struct Model {
 
   FitOptions fit() const {
     FitOptions f;
-    if (basis < 1 || basis > max_basis)
-      throw_usage("basis must be from 1 to " + std::to_string(max_basis));
-    f.basis = basis;
+    f.basis = static_cast<int>(whole("basis", basis, 1, max_basis));
     f.constants.alpha_z = positive("alpha_z", alpha_z);
     f.constants.beta_z = beta_z ? positive("beta_z", *beta_z) : alpha_z / 4;
     f.constants.alpha_x = positive("alpha_x", alpha_x);
@@ -186,8 +191,7 @@ struct Model {
         static_cast<ForcingScale>(choice("forcing_scale", forcing_scale, {"none", "amplitude"}));
     if (!(ridge >= 0)) throw_usage("ridge must not be negative");
     f.ridge = ridge;
-    if (window < 1 || window > 1000) throw_usage("window must be from 1 to 1000");
-    f.differentiator.half_window = window;
+    f.differentiator.half_window = static_cast<int>(whole("window", window, 1, 1000));
     if (!(rest_tail >= 0 && rest_tail <= 10)) throw_usage("rest_tail must be from 0 to 10");
     f.rest_tail = rest_tail;
     if (std::string why = constants_problem(f.constants, f.basis); !why.empty()) throw_usage(why);
@@ -327,6 +331,7 @@ struct LearnResult {
   bool reached = false;
   long rollouts = 0, updates = 0;
   std::optional<Eigen::VectorXd> query;  // manifold_learn
+  bool stalled = false;                  // manifold_learn: ended by the stall rule
   double mean_error = -1;                // power_learn
 };
 
@@ -348,29 +353,31 @@ Target target_from(const py::object& target, const py::object& weights, const st
   return t;
 }
 
-RolloutLog log_from(const std::optional<std::string>& log, const std::optional<std::string>& resume,
-                    const std::vector<std::string>& names, RolloutLog::Metadata metadata) {
-  if (resume) {
-    if (log && !cli::same_file(*log, *resume))
-      throw_usage("resume=FILE continues the log FILE; give no other log");
-    return RolloutLog::resume(*resume, names, std::move(metadata));
-  }
-  if (log) return RolloutLog::create(*log, names, std::move(metadata));
-  return {};
-}
-
-Search::Options search_options(long max_rollouts, std::optional<double> dt,
-                               const std::optional<std::string>& success) {
-  Search::Options s;
-  if (max_rollouts < 1 || max_rollouts > 1000000000)
-    throw_usage("max_rollouts must be from 1 to 1000000000");
-  s.max_rollouts = max_rollouts;
-  s.dt = dt ? positive("dt", *dt) : -1;
+// The run's options that the learners' keywords set, validated as the tools' options are:
+// the tools' own cli::LearnerOptions, for cli::open_log and cli::search_options.
+cli::LearnerOptions run_options(long max_rollouts, std::optional<double> dt,
+                                const std::optional<std::string>& success, long repeats,
+                                const std::optional<std::string>& log,
+                                const std::optional<std::string>& resume,
+                                const std::optional<std::string>& log_section) {
+  cli::LearnerOptions o(whole("max_rollouts", max_rollouts, 1, 1000000000));
+  o.dt = dt ? positive("dt", *dt) : -1;
   if (success) {
     if (!valid_name(*success)) throw_usage("success: '" + *success + "' is not a column name");
-    s.required.push_back(*success);
+    o.success = *success;
   }
-  return s;
+  o.rollout.repeats = whole("repeats", repeats, 1, 1000000);
+  for (const auto& [name, path, field] :
+       {std::tuple{"log", &log, &o.rollout.log}, {"resume", &resume, &o.rollout.resume}})
+    if (*path) {
+      if (path->value().empty()) throw_usage(std::string(name) + " needs a file name");
+      *field = **path;
+    }
+  if (log_section) {
+    if (!valid_name(*log_section)) throw_usage("log_section: '" + *log_section + "' is not a name");
+    o.rollout.log_section = *log_section;
+  }
+  return o;
 }
 
 std::string target_text(const Target& t) {
@@ -663,10 +670,8 @@ Arrays are copied in and out.)")
           throw_usage("rest_weight must be from 0 to 1e6");
         f.rest_weight = rest_weight;
         f.loss = static_cast<RobustLoss>(choice("loss", loss, {"none", "huber", "cauchy"}));
-        f.loss_scale = loss_scale;
-        if (max_iterations < 1 || max_iterations > 100000)
-          throw_usage("max_iterations must be from 1 to 100000");
-        f.max_iterations = max_iterations;
+        f.loss_scale = loss_scale == -1 ? -1 : positive("loss_scale", loss_scale);  // -1: auto
+        f.max_iterations = static_cast<int>(whole("max_iterations", max_iterations, 1, 100000));
         const Trajectory d = as_trajectory(demo);
         py::gil_scoped_release release;
         return fit_dmp(d, f);
@@ -899,6 +904,8 @@ may change between steps.)")
       .def_readonly("rollouts", &LearnResult::rollouts)
       .def_readonly("updates", &LearnResult::updates)
       .def_readonly("query", &LearnResult::query, "manifold_learn: the query q (else None).")
+      .def_readonly("stalled", &LearnResult::stalled,
+                    "manifold_learn: whether the stall rule (stall=N) ended the search.")
       .def_readonly("mean_error", &LearnResult::mean_error,
                     "power_learn: the error of the final mean's evaluation (-1 if not made).")
       .def("__repr__", [](const LearnResult& r) {
@@ -910,23 +917,47 @@ may change between steps.)")
   m.def(
       "manifold_learn",
       [db_dir](const py::object& db, const py::object& target, const py::object& env,
-               const std::string& method, double precision, std::optional<std::string> success,
-               long max_rollouts, double rate, double perturbation,
-               std::optional<Eigen::VectorXd> start, std::optional<double> dt,
-               const py::object& weights, const std::string& reward, std::optional<std::string> log,
-               std::optional<std::string> resume, std::vector<std::string> columns,
+               const std::string& method, const std::string& step, bool stop_on_update,
+               double precision, std::optional<std::string> tolerance,
+               std::optional<std::string> success, long max_rollouts, std::optional<long> stall,
+               std::optional<double> stall_fraction, std::optional<double> rate,
+               double perturbation, std::optional<Eigen::VectorXd> start, std::optional<double> dt,
+               const py::object& weights, const std::string& reward, long repeats,
+               std::optional<std::string> log, std::optional<std::string> resume,
+               std::optional<std::string> log_section, std::vector<std::string> columns,
                const std::string& kernel, double bandwidth, double gp_prior, const py::kwargs& kw) {
         const std::string dir = db_dir(db);
+        // As manifold-learn's options, checked in its order.
         ManifoldOptions learn;
         learn.method =
             static_cast<ManifoldMethod>(choice("method", method, {"fd", "const", "secant"}));
-        learn.rate = positive("rate", rate);
+        learn.step = static_cast<FdStep>(choice("step", step, {"newton", "fixed", "decaying"}));
+        learn.stop_on_update = stop_on_update;
+        if (rate) learn.rate = positive("rate", *rate);
         learn.perturbation = positive("perturbation", perturbation);
+        cli::LearnerOptions run =
+            run_options(max_rollouts, dt, success, repeats, log, resume, log_section);
+        run.precision = positive("precision", precision);
+        if (stall) run.stall = whole("stall", *stall, 1, 1000000000);
+        if (stall_fraction) {
+          run.stall_fraction = positive("stall_fraction", *stall_fraction);
+          if (run.stall_fraction >= 1) throw_usage("stall_fraction must be below 1");
+        }
+        if (tolerance && tolerance->empty()) throw_usage("tolerance names no columns");
+        if (learn.method != ManifoldMethod::fd &&
+            (learn.step != FdStep::newton || learn.stop_on_update))
+          throw_usage(std::string(learn.step != FdStep::newton ? "step" : "stop_on_update") +
+                      " is an option of method fd");
+        if (learn.step != FdStep::newton && !rate) learn.rate = 0.01;
+        if (stall_fraction && !stall) throw_usage("stall_fraction needs stall N");
+        Target t = target_from(target, weights, reward);
+        std::vector<Goal::Tolerance> tolerances;
+        if (tolerance) {
+          if (success) throw_usage("tolerance and success are two different goals; give one");
+          tolerances = cli::parse_tolerances(*tolerance, t);
+        }
         const GeneralizeOptions options =
             generalize_options(model_from(kw, "amplitude").fit(), kernel, bandwidth, gp_prior);
-        Target t = target_from(target, weights, reward);
-        Search::Options so = search_options(max_rollouts, dt, success);
-        positive("precision", precision);
         PythonEvaluation evaluation(env, std::move(columns));
         LearnResult out;
         std::vector<std::string> warnings;
@@ -950,17 +981,24 @@ may change between steps.)")
                   initial[i] = t.values[static_cast<Eigen::Index>(c)];
           }
           const Generalizer& generalizer = model.for_query(initial, 0, warnings);
-          RolloutLog rl = log_from(log, resume, index.query_names,
-                                   {{"tool", "manifold-learn"},
-                                    {"db", dir},
-                                    {"target", target_text(t)},
-                                    {"method", to_string(learn.method)}});
-          Search search(evaluation, t, Goal(precision, success.value_or("")), index.query_names,
-                        std::move(rl), std::move(so));
+          if (!generalizer.orientations().empty())
+            throw_data(dir, "the examples have orientations (q." +
+                                generalizer.orientations().front() +
+                                ".*): manifold-learn searches position DMPs only");
+          RolloutLog::Metadata metadata = {{"tool", "manifold-learn"},
+                                           {"db", dir},
+                                           {"target", target_text(t)},
+                                           {"method", to_string(learn.method)}};
+          if (learn.step != FdStep::newton) metadata.emplace_back("step", to_string(learn.step));
+          Search search(evaluation, t, Goal(run.precision, run.success, std::move(tolerances)),
+                        index.query_names,
+                        cli::open_log(run, index.query_names, std::move(metadata)),
+                        cli::search_options(run));
           const ManifoldResult r = learn_on_manifold(generalizer, index.queries, index.query_names,
                                                      initial, search, learn);
           out.dmp = r.dmp;
           cli::add_learned_metadata(out.dmp, r.error, r.reached, r.rollouts, r.updates);
+          if (run.stall > 0) out.dmp.extra_metadata.emplace_back("stalled", r.stalled ? "1" : "0");
           cli::add_result_metadata(out.dmp, search);
           std::string q_text;
           for (Eigen::Index i = 0; i < r.query.size(); ++i)
@@ -968,6 +1006,7 @@ may change between steps.)")
           out.dmp.extra_metadata.emplace_back("query", q_text);
           out.error = r.error;
           out.reached = r.reached;
+          out.stalled = r.stalled;
           out.rollouts = r.rollouts;
           out.updates = r.updates;
           out.query = r.query;
@@ -975,62 +1014,112 @@ may change between steps.)")
         warn_all(warnings);
         return out;
       },
-      "db"_a, "target"_a, "env"_a, "method"_a = "secant", "precision"_a = 0.01,
-      "success"_a = py::none(), "max_rollouts"_a = 100, "rate"_a = 1.0, "perturbation"_a = 0.02,
+      "db"_a, "target"_a, "env"_a, "method"_a = "secant", "step"_a = "newton",
+      "stop_on_update"_a = false, "precision"_a = 0.01, "tolerance"_a = py::none(),
+      "success"_a = py::none(), "max_rollouts"_a = 100, "stall"_a = py::none(),
+      "stall_fraction"_a = py::none(), "rate"_a = py::none(), "perturbation"_a = 0.02,
       "start"_a = py::none(), "dt"_a = py::none(), "weights"_a = py::none(), "reward"_a = "exp",
-      "log"_a = py::none(), "resume"_a = py::none(), "columns"_a = std::vector<std::string>{},
-      "kernel"_a = "gaussian", "bandwidth"_a = 0.5, "gp_prior"_a = 1.5,
+      "repeats"_a = 1, "log"_a = py::none(), "resume"_a = py::none(), "log_section"_a = py::none(),
+      "columns"_a = std::vector<std::string>{}, "kernel"_a = "gaussian", "bandwidth"_a = 0.5,
+      "gp_prior"_a = 1.5,
       R"(Stage 2, as manifold-learn: searches the query q of the database's generalization
 until env's outcome meets target (a dict column -> value). env(trajectory: Table) returns
-a dict column -> value (or a sequence, with columns=[...]); it is called in this process.)");
+a dict column -> value (or a sequence, with columns=[...]); it is called in this process.
+Keywords as manifold-learn's options (step, stop_on_update, tolerance, stall, repeats, ...).)");
 
   m.def(
       "power_learn",
       [](const Dmp& start, const py::object& target, const py::object& env,
          const std::string& method, std::vector<std::string> learn_groups, const py::object& sigma,
-         double decay, bool adapt_variance, std::optional<std::pair<double, double>> sigma_clip,
-         int best, int rollouts_per_update, int population, std::uint64_t seed, double precision,
-         std::optional<std::string> tolerance, std::optional<std::string> success,
-         long max_rollouts, std::optional<double> dt, double reward_scale,
-         const py::object& weights, const std::string& reward, std::optional<std::string> log,
-         std::optional<std::string> resume, std::vector<std::string> columns) {
+         std::optional<double> decay, bool adapt_variance,
+         std::optional<std::pair<double, double>> sigma_clip, std::optional<long> best,
+         std::optional<long> batch, std::optional<long> rollouts_per_update,
+         std::optional<long> population, std::optional<long> directions,
+         std::optional<double> probe, std::optional<double> radius, std::optional<long> widen,
+         std::uint64_t seed, double precision, std::optional<std::string> tolerance,
+         std::optional<std::string> success, long max_rollouts, std::optional<double> dt,
+         double reward_scale, const py::object& weights, const std::string& reward, long repeats,
+         std::optional<std::string> log, std::optional<std::string> resume,
+         std::optional<std::string> log_section, std::vector<std::string> columns) {
+        // As power-learn's options, checked in its order.
         PolicySearchOptions learn;
-        learn.method = static_cast<PolicyMethod>(choice("method", method, {"power", "cmaes"}));
+        learn.method =
+            static_cast<PolicyMethod>(choice("method", method, {"power", "cmaes", "model"}));
         if (!sigma.is_none())
           for (const auto& [group, fraction] : pairs(sigma)) {
             if (!(fraction > 0))
               throw_usage("sigma: the fraction of '" + group + "' must be positive");
             learn.sigma.push_back({group, fraction});
           }
-        learn.power.decay = positive("decay", decay);
-        if (decay > 1) throw_usage("decay must be at most 1");
+        std::vector<std::string> power_only, cmaes_only, model_only;  // given, of one method
+        if (decay) {
+          power_only.emplace_back("decay");
+          learn.power.decay = positive("decay", *decay);
+          if (*decay > 1) throw_usage("decay must be at most 1");
+        }
         learn.power.adapt_variance = adapt_variance;
-        if (adapt_variance && decay != 1)
-          throw_usage("decay and adapt_variance are two schedules of sigma; give one");
+        if (adapt_variance) power_only.emplace_back("adapt_variance");
         if (sigma_clip) {
-          if (!adapt_variance)
-            throw_usage("sigma_clip bounds the adapted sigma: it needs adapt_variance");
+          power_only.emplace_back("sigma_clip");
           if (!(sigma_clip->first > 0 && sigma_clip->first <= sigma_clip->second))
             throw_usage("sigma_clip needs 0 < LO <= HI");
           learn.power.min_sigma = sigma_clip->first;
           learn.power.max_sigma = sigma_clip->second;
         }
-        if (best < 1) throw_usage("best must be at least 1");
-        learn.power.best = best;
-        if (rollouts_per_update < 1) throw_usage("rollouts_per_update must be at least 1");
-        learn.rollouts_per_update = rollouts_per_update;
-        if (population != 0 && population < 2) throw_usage("population must be at least 2");
-        learn.population = population;
+        if (best) {
+          power_only.emplace_back("best");
+          learn.power.best = static_cast<int>(whole("best", *best, 1, 1000000));
+        }
+        if (batch && rollouts_per_update)
+          throw_usage("batch and rollouts_per_update are one option; give one");
+        if (batch || rollouts_per_update) {
+          const char* name = batch ? "batch" : "rollouts_per_update";
+          power_only.emplace_back(name);
+          learn.rollouts_per_update =
+              static_cast<int>(whole(name, batch ? *batch : *rollouts_per_update, 1, 1000000));
+        }
+        if (population) {
+          cmaes_only.emplace_back("population");
+          learn.population = static_cast<int>(whole("population", *population, 2, 1000000));
+        }
+        if (directions) {
+          model_only.emplace_back("directions");
+          learn.model.directions = static_cast<int>(whole("directions", *directions, 1, 1000000));
+        }
+        if (probe) {
+          model_only.emplace_back("probe");
+          learn.model.probe = positive("probe", *probe);
+        }
+        if (radius) {
+          model_only.emplace_back("radius");
+          learn.model.radius = positive("radius", *radius);
+        }
+        if (widen) {
+          model_only.emplace_back("widen");
+          learn.model.stall = static_cast<int>(whole("widen", *widen, 1, 1000000));
+        }
         learn.seed = seed;
-        positive("precision", precision);
+        cli::LearnerOptions run =
+            run_options(max_rollouts, dt, success, repeats, log, resume, log_section);
+        run.precision = positive("precision", precision);
+        if (tolerance && tolerance->empty()) throw_usage("tolerance names no columns");
         Target t = target_from(target, weights, reward);
+        if (learn.method != PolicyMethod::cmaes && !cmaes_only.empty())
+          throw_usage(cmaes_only[0] + " is an option of method cmaes");
+        if (learn.method != PolicyMethod::power && !power_only.empty())
+          throw_usage(power_only[0] + " is an option of method power");
+        if (learn.method != PolicyMethod::model && !model_only.empty())
+          throw_usage(model_only[0] + " is an option of method model");
+        if (learn.power.adapt_variance && learn.power.decay != 1)
+          throw_usage("decay and adapt_variance are two schedules of sigma; give one");
+        if (!learn.power.adapt_variance && sigma_clip)
+          throw_usage("sigma_clip bounds the adapted sigma: it needs adapt_variance");
         t.reward_scale = positive("reward_scale", reward_scale);
         std::vector<Goal::Tolerance> tolerances;
         if (tolerance) {
           if (success) throw_usage("tolerance and success are two different goals; give one");
           tolerances = cli::parse_tolerances(*tolerance, t);
         }
-        Search::Options so = search_options(max_rollouts, dt, success);
         start.check("");
         const ThetaLayout layout(start, learn_groups);
         PythonEvaluation evaluation(env, std::move(columns));
@@ -1040,14 +1129,15 @@ a dict column -> value (or a sequence, with columns=[...]); it is called in this
           std::string groups;
           for (const auto& g : learn_groups) groups.append(groups.empty() ? "" : ",").append(g);
           const char* m = to_string(learn.method);
-          RolloutLog rl = log_from(log, resume, layout.names(),
-                                   {{"tool", "power-learn"},
-                                    {"target", target_text(t)},
-                                    {"method", m},
-                                    {"learn", groups},
-                                    {"seed", std::to_string(seed)}});
-          Search search(evaluation, t, Goal(precision, success.value_or(""), std::move(tolerances)),
-                        layout.names(), std::move(rl), std::move(so));
+          Search search(evaluation, t, Goal(run.precision, run.success, std::move(tolerances)),
+                        layout.names(),
+                        cli::open_log(run, layout.names(),
+                                      {{"tool", "power-learn"},
+                                       {"target", target_text(t)},
+                                       {"method", m},
+                                       {"learn", groups},
+                                       {"seed", std::to_string(seed)}}),
+                        cli::search_options(run));
           const PolicySearchResult r = search_policy(start, layout, search, learn);
           out.dmp = r.dmp;
           std::erase_if(out.dmp.extra_metadata, [](const auto& kv) {  // stale: the start's
@@ -1071,13 +1161,19 @@ a dict column -> value (or a sequence, with columns=[...]); it is called in this
       },
       "start"_a, "target"_a, "env"_a, "method"_a = "power",
       "learn"_a = std::vector<std::string>{"w", "g", "tau"}, "sigma"_a = py::none(),
-      "decay"_a = 1.0, "adapt_variance"_a = false, "sigma_clip"_a = py::none(), "best"_a = 10,
-      "rollouts_per_update"_a = 1, "population"_a = 0, "seed"_a = 1, "precision"_a = 0.01,
+      "decay"_a = py::none(), "adapt_variance"_a = false, "sigma_clip"_a = py::none(),
+      "best"_a = py::none(), "batch"_a = py::none(), "rollouts_per_update"_a = py::none(),
+      "population"_a = py::none(), "directions"_a = py::none(), "probe"_a = py::none(),
+      "radius"_a = py::none(), "widen"_a = py::none(), "seed"_a = 1, "precision"_a = 0.01,
       "tolerance"_a = py::none(), "success"_a = py::none(), "max_rollouts"_a = 200,
       "dt"_a = py::none(), "reward_scale"_a = 1.0, "weights"_a = py::none(), "reward"_a = "exp",
-      "log"_a = py::none(), "resume"_a = py::none(), "columns"_a = std::vector<std::string>{},
-      R"(Stage 3, as power-learn: learns theta of start by PoWER (eq. 13) or CMA-ES until env's
-outcome meets target. env as for manifold_learn, called in this process.)");
+      "repeats"_a = 1, "log"_a = py::none(), "resume"_a = py::none(), "log_section"_a = py::none(),
+      "columns"_a = std::vector<std::string>{},
+      R"(Stage 3, as power-learn: learns theta of start by PoWER (eq. 13), CMA-ES or the model
+(a trust-region Gauss-Newton step on a local linear model) until env's outcome meets target.
+env as for manifold_learn, called in this process. Keywords as power-learn's options; those of
+one method (decay, adapt_variance, sigma_clip, best, batch: power; population: cmaes;
+directions, probe, radius, widen: model) are errors with another.)");
 
   m.def("serve", &serve, "env"_a, "columns"_a = std::vector<std::string>{},
         R"(Runs env as a roll-out environment over standard input and output (the tools'

@@ -122,6 +122,30 @@ class Errors(unittest.TestCase):
         with self.assertRaises(TypeError):
             dmptk.fit(dmptk.read_table(DEMO), basiss=3)
 
+    def test_fit_keywords_say_what_dmp_fit_says(self):
+        # dmp-fit's message for a bad option, with --name shown as the keyword name.
+        import re
+        demo = dmptk.read_table(DEMO)
+        for args, kw in ((["--basis", "0"], {"basis": 0}), (["--window", "1001"], {"window": 1001}),
+                         (["--alpha-z", "0"], {"alpha_z": 0.0}),
+                         (["--ridge", "-1"], {"ridge": -1.0}),
+                         (["--rest-tail", "11"], {"rest_tail": 11.0}),
+                         (["--forcing-scale", "big"], {"forcing_scale": "big"}),
+                         (["--method", "spline"], {"method": "spline"}),
+                         (["--rest-weight", "-1"], {"rest_weight": -1.0}),
+                         (["--loss", "l1"], {"loss": "l1"}),
+                         (["--loss-scale", "0"], {"loss_scale": 0.0}),
+                         (["--max-iterations", "0"], {"max_iterations": 0})):
+            with self.subTest(args=args):
+                _, err, status = tool("dmp-fit", *args, DEMO)
+                self.assertEqual(status, 2)
+                expected = re.sub(r"--([a-z][a-z-]*)", lambda m: m.group(1).replace("-", "_"),
+                                  err.strip()[len("dmp-fit: "):-len(" (try 'dmp-fit --help')")])
+                with self.assertRaises(dmptk.Error) as e:
+                    dmptk.fit(demo, **kw)
+                self.assertEqual(str(e.exception), expected)
+                self.assertEqual(e.exception.kind, "usage")
+
 
 class Movement(unittest.TestCase):
     def test_fit_and_roll_out_equal_the_tools(self):
@@ -237,6 +261,30 @@ class Environments(unittest.TestCase):
             return {"x": 1.0}
         dmptk.power_learn(d, {"x": 2}, env, max_rollouts=4)
         self.assertEqual(seen, [1, 2, 3, 4])
+
+
+class Stubs(unittest.TestCase):
+    def test_stubs_name_the_keywords_of_the_module(self):
+        # Each function of the type stubs has the module's parameters, in its order.
+        import ast
+        import re
+        with open(os.path.join(SRC, "python/dmptk/__init__.pyi")) as f:
+            tree = ast.parse(f.read())
+        checked = 0
+        for node in tree.body:
+            if not isinstance(node, ast.FunctionDef):
+                continue
+            f = getattr(dmptk, node.name, None)
+            if f is None or not (f.__doc__ or "").startswith(node.name + "("):
+                continue  # pure Python, or not the extension's
+            signature = f.__doc__.splitlines()[0]
+            bound = re.findall(r"(?:\(|, )(\w+): ", signature)
+            self.assertEqual([a.arg for a in node.args.args], bound, node.name)
+            # The model keywords (**kwargs of the module): keyword-only, or **model, in a stub.
+            self.assertEqual(node.args.kwarg is not None or bool(node.args.kwonlyargs),
+                             "**kwargs" in signature, node.name)
+            checked += 1
+        self.assertGreaterEqual(checked, 15)
 
 
 THROW_DB_COPY = None

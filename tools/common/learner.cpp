@@ -115,7 +115,8 @@ std::vector<Goal::Tolerance> parse_tolerances(std::string_view text, const Targe
   std::vector<Goal::Tolerance> groups;
   for (const std::string& item : split_commas(text)) {
     const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) throw_usage("--tolerance: '" + item + "' is not C[+C...]=T");
+    if (eq == std::string::npos)
+      throw_usage(parameter("tolerance", "the tolerance") + ": '" + item + "' is not C[+C...]=T");
     std::vector<std::string> names;
     const std::string_view joined = std::string_view(item).substr(0, eq);
     for (std::size_t from = 0;;) {
@@ -128,7 +129,7 @@ std::vector<Goal::Tolerance> parse_tolerances(std::string_view text, const Targe
     const auto value = parse_number(std::string_view(item).substr(eq + 1));
     groups.push_back(Goal::tolerance_group(names, value ? *value : std::nan(""), target));
   }
-  if (groups.empty()) throw_usage("--tolerance names no columns");
+  if (groups.empty()) throw_usage(parameter("tolerance", "the tolerance") + " names no columns");
   return groups;
 }
 
@@ -157,33 +158,48 @@ void LearnerOptions::check_output() const {
     throw_usage("-o and the log name the same file");
 }
 
-Run::Run(const LearnerOptions& o, Target target, Goal goal,
-         std::vector<std::string> parameter_names, RolloutLog::Metadata metadata) {
+RolloutLog open_log(const LearnerOptions& o, const std::vector<std::string>& parameter_names,
+                    RolloutLog::Metadata metadata) {
   const RolloutOptions& r = o.rollout;
+  if (!r.log_section.empty() && r.log.empty() && r.resume.empty())
+    throw_usage(parameter("log-section", "the log section") + " needs " +
+                parameter("log", "a log") + " FILE or " + parameter("resume", "a resumed log") +
+                " FILE");
   if (r.repeats > 1) metadata.emplace_back("repeats", std::to_string(r.repeats));
-  RolloutLog log;
   if (!r.resume.empty()) {
     if (!r.log.empty() && !same_file(r.log, r.resume))
-      throw_usage("--resume FILE continues the log FILE; give no other --log");
-    log = RolloutLog::resume(r.resume, parameter_names, std::move(metadata), r.log_section);
-  } else if (!r.log.empty()) {
-    log = RolloutLog::create(r.log, parameter_names, std::move(metadata), r.log_section);
+      throw_usage(parameter("resume", "the resumed log") + " FILE continues the log FILE; give " +
+                  "no other " + parameter("log", "log"));
+    return RolloutLog::resume(r.resume, parameter_names, std::move(metadata), r.log_section);
   }
-  EnvironmentEvaluation::Options environment = r.environment;
+  if (!r.log.empty())
+    return RolloutLog::create(r.log, parameter_names, std::move(metadata), r.log_section);
+  return {};
+}
+
+Search::Options search_options(const LearnerOptions& o) {
+  Search::Options search;
+  search.max_rollouts = o.max_rollouts;
+  search.stall = o.stall;
+  search.stall_fraction = o.stall_fraction;
+  search.repeats = o.rollout.repeats;
+  search.dt = o.dt;
+  if (!o.success.empty()) search.required.push_back(o.success);
+  return search;
+}
+
+Run::Run(const LearnerOptions& o, Target target, Goal goal,
+         std::vector<std::string> parameter_names, RolloutLog::Metadata metadata) {
+  RolloutLog log = open_log(o, parameter_names, std::move(metadata));
+  EnvironmentEvaluation::Options environment = o.rollout.environment;
   const bool quiet = o.quiet;
   environment.warn = [quiet](const std::string& what) {
     if (!quiet)
       std::fprintf(stderr, "%s: warning: %s\n", tool_name().c_str(), escaped(shown(what)).c_str());
   };
   stop_environments_on_signals();  // a learner killed by a signal leaves no environment behind
-  environment_ = std::make_unique<EnvironmentPool>(environment, r.jobs);
-  Search::Options search;
-  search.max_rollouts = o.max_rollouts;
-  search.stall = o.stall;
-  search.stall_fraction = o.stall_fraction;
-  search.repeats = r.repeats;
-  search.dt = o.dt;
-  if (!o.success.empty()) search.required.push_back(o.success);
+  environment_ = std::make_unique<EnvironmentPool>(environment, o.rollout.jobs);
+  Search::Options search = search_options(o);
   if (!o.quiet && ::isatty(STDERR_FILENO))
     search.progress = [](const std::string& line) {
       std::fprintf(stderr, "%s: %s\n", tool_name().c_str(), line.c_str());

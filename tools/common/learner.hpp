@@ -62,6 +62,15 @@ struct LearnerOptions {
 // --tolerance "C[+C...]=T[,...]" over the target's columns.
 std::vector<Goal::Tolerance> parse_tolerances(std::string_view text, const Target& target);
 
+// The run's log: --resume FILE continued, else --log FILE created, else none (in
+// --log-section's section); its metadata gains repeats with --repeats N > 1. Run's, and the
+// Python learners' (python/src/module.cpp).
+RolloutLog open_log(const LearnerOptions& options, const std::vector<std::string>& parameter_names,
+                    RolloutLog::Metadata metadata);
+// The search's options of a run: the budget, --stall, --repeats, --dt and --success (no
+// progress).
+Search::Options search_options(const LearnerOptions& options);
+
 // A learner's run: the environment, the log (--log, --resume) and the search
 // over them, with warnings and progress on stderr (progress when it is a terminal).
 class Run {
