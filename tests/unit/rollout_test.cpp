@@ -9,6 +9,8 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace dmptk;
 
@@ -140,6 +142,63 @@ TEST(RollOut, TheUniformGridPathGivesTheGeneralPathsNumbersExactly) {
     a.roll_out(m, fast, ta);
     EXPECT_TRUE(ta.y == tb.y) << "basis " << basis << " (integrator reused)";
   }
+}
+
+TEST(RollOut, AReusedIntegratorGivesAFreshOnesNumbersExactly) {
+  // The Integrator keeps the integration points, their Hermite weights, the basis on the
+  // forcing grid and the uniform-grid check between calls while the sample times, tau, basis
+  // size and constants stay the same; whatever changes from one call to the next, a reused
+  // Integrator must give the bits of a new one.
+  const Dmp a = random_dmp(10, 3, 1.3, 11);
+  Dmp b = random_dmp(10, 3, 1.3, 12);  // other w, y0, g: everything kept
+  Dmp c = b;
+  c.tau = 0.9;                         // other sample phases
+  Dmp d = random_dmp(25, 3, 1.3, 13);  // other basis size: other grid
+  Dmp e = b;
+  e.constants.alpha_x = 3;  // other basis on the same grid
+  Dmp f = b;
+  f.constants.alpha_z = 40;  // other step map
+  f.constants.beta_z = 10;
+  Dmp g = b;
+  g.constants.forcing_scale = ForcingScale::amplitude;
+  Dmp h = random_dmp(10, 5, 1.3, 14);  // more DOFs
+  RollOutOptions plain, velocities, all, other_dt, longer, coarse;
+  plain.dt = velocities.dt = all.dt = 0.0013;
+  velocities.velocities = all.velocities = true;
+  all.accelerations = true;
+  other_dt.dt = 0.0021;
+  longer.dt = 0.0013;
+  longer.duration = 2.1;
+  coarse.dt = 0.05;  // several internal steps per sample: the general loop
+  const std::vector<std::pair<const Dmp*, const RollOutOptions*>> calls = {
+      {&a, &plain},  {&a, &plain},  {&b, &plain}, {&b, &velocities}, {&c, &plain}, {&b, &plain},
+      {&d, &plain},  {&b, &plain},  {&e, &plain}, {&e, &plain},      {&f, &plain}, {&f, &plain},
+      {&b, &plain},  {&g, &plain},  {&b, &all},   {&b, &plain},      {&h, &plain}, {&b, &other_dt},
+      {&b, &longer}, {&b, &coarse}, {&b, &plain}, {&a, &coarse},     {&a, &plain}};
+  Integrator reused;
+  Trajectory kept;
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    const auto [m, o] = calls[i];
+    reused.roll_out(*m, *o, kept);
+    Integrator fresh;
+    Trajectory ref;
+    fresh.roll_out(*m, *o, ref);
+    ASSERT_EQ(kept.samples(), ref.samples()) << "call " << i;
+    EXPECT_TRUE(kept.y == ref.y) << "call " << i << ": max difference "
+                                 << (kept.y - ref.y).cwiseAbs().maxCoeff();
+    EXPECT_TRUE(kept.yd == ref.yd) << "call " << i;
+    EXPECT_TRUE(kept.ydd == ref.ydd) << "call " << i;
+  }
+  // positions_at at other times, then the roll-out's times again.
+  Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(300, 0, 1.2);
+  Eigen::MatrixXd at_reused, at_fresh;
+  reused.positions_at(b, t, at_reused);
+  Integrator().positions_at(b, t, at_fresh);
+  EXPECT_TRUE(at_reused == at_fresh);
+  Trajectory ref;
+  reused.roll_out(b, plain, kept);
+  Integrator().roll_out(b, plain, ref);
+  EXPECT_TRUE(kept.y == ref.y);
 }
 
 long resident_kib() {

@@ -49,6 +49,8 @@ class Integrator {
   void prepare(const Dmp& dmp);
   // f and df/ds (points x DOF) at the integration points s_.
   void forcing_on_grid(const Dmp& dmp);
+  // cell_of_ and hermite_ for the integration points s_ on grid_ (cells of length cell).
+  void hermite_weights(Eigen::Index cells, double cell);
   // Samples at times t; yd and ydd are filled when not null.
   void integrate(const Dmp& dmp, const Eigen::VectorXd& t, Eigen::MatrixXd& y, Eigen::MatrixXd* yd,
                  Eigen::MatrixXd* ydd);
@@ -69,6 +71,18 @@ class Integrator {
   Eigen::MatrixXd grid_f_, grid_df_;       // forcing grid x DOF
   Eigen::VectorXd amplitude_;
   Eigen::VectorXd y_, z_;  // per DOF, phase time
+  // Reuse between calls (issue 16): the integration points, their cells and Hermite weights
+  // depend only on the sample times, tau and the basis size; the basis on the forcing grid
+  // only on those and the basis. They are kept while these stay the same (compared exactly).
+  Eigen::VectorXd cached_t_;
+  double cached_tau_ = -1;
+  int cached_basis_ = -1;
+  bool times_valid_ = false;       // s_, substeps_, grid_, cell_of_, hermite_ are for cached_*
+  bool grid_basis_valid_ = false;  // x_, phi_, dphi_ are the basis on grid_
+  // The uniform-grid check: from step map scan_from_h_, the steps give scan_map_ (fast or not).
+  bool scan_valid_ = false, scan_fast_ = false;
+  double scan_from_h_ = -1;
+  StepMap scan_map_;
 };
 
 // Largest internal step in phase time for N basis functions.
