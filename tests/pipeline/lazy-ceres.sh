@@ -2,8 +2,9 @@
 # Ceres Solver is loaded only by what calls it (libcore/internal/ceres_module.hpp): dmp-run and
 # dmp-fit --method ls do not load libdmptk_ceres.so, Ceres or glog (the dynamic loader's list,
 # LD_DEBUG=files); dmp-fit --method ceres loads the module and fits; and without the module
-# beside libdmptk, --method ls still works while --method ceres fails with exit 1 and a message
-# naming the module.
+# beside the tool, --method ls still works while --method ceres fails with exit 1 and a message
+# naming the module. The tools hold a static libdmptk and the module does not link libdmptk.so
+# (doc/design.md §2, "Linking"): no tool loads libdmptk.so, so there is one copy of libdmptk.
 set -u
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
@@ -27,11 +28,16 @@ LD_DEBUG=files dmp-fit --basis 5 --method ceres "$demo" > ceres.dmp 2> ceres.err
 loaded ceres.err | grep -qx 'libdmptk_ceres.so' ||
   { echo "dmp-fit --method ceres did not load libdmptk_ceres.so"; fail=1; }
 grep -q '^# fit=ceres' ceres.dmp || { echo "no ceres fit written"; fail=1; }
+for f in run.err ls.err ceres.err; do
+  if loaded $f | grep -E '^libdmptk(_world)?\.so'; then
+    echo "$f: a tool that holds libdmptk loaded the above (a second copy)"
+    fail=1
+  fi
+done
 
-# The tool and libdmptk without the module, in a tree of their own.
+# The tool without the module, in a tree of its own.
 mkdir -p alone/bin alone/lib
 cp "$bin/dmp-fit" alone/bin/
-cp -L "$bin/../lib/libdmptk.so.0" alone/lib/
 alone/bin/dmp-fit --basis 5 "$demo" > alone.dmp 2> alone.err ||
   { echo "dmp-fit ls without the module failed:"; cat alone.err; fail=1; }
 cmp -s alone.dmp ls.dmp || { echo "dmp-fit ls without the module wrote another fit"; fail=1; }

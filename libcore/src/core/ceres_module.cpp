@@ -5,7 +5,9 @@
 
 #include <dlfcn.h>
 
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 namespace dmptk::detail {
 
@@ -23,10 +25,22 @@ void* ceres_symbol(const char* name) {
   const std::string file = "libdmptk_ceres.so";
   void* handle = nullptr;
   Dl_info self;
+  // Beside libdmptk.so (lib/), when this code is in it; in a tool that holds the static
+  // libdmptk (bin/), in ../lib beside the tool (the build tree and the installed one). Then the
+  // loader's search path (for a tool, its RUNPATH $ORIGIN/../lib).
+  bool in_library = false;
   if (dladdr(reinterpret_cast<void*>(&ceres_symbol), &self) != 0 && self.dli_fname) {
-    const std::string library = self.dli_fname;  // libdmptk.so's path
-    if (const auto slash = library.rfind('/'); slash != std::string::npos)
-      handle = open_module(library.substr(0, slash + 1) + file);
+    const std::string object = self.dli_fname;
+    const auto slash = object.rfind('/');
+    in_library = object.find("libdmptk", slash == std::string::npos ? 0 : slash) !=
+                 std::string::npos;
+    if (in_library && slash != std::string::npos)
+      handle = open_module(object.substr(0, slash + 1) + file);
+  }
+  if (!handle && !in_library) {
+    std::error_code error;
+    const auto tool = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (!error) handle = open_module((tool.parent_path() / "../lib" / file).string());
   }
   if (!handle) handle = open_module(file);
   if (!handle) {

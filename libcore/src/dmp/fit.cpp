@@ -423,8 +423,26 @@ Dmp fit_dmp(const Trajectory& demo, const FitOptions& options) {
     const Trajectory tailed =
         with_rest_tail(differentiated, options.differentiator, options.rest_tail);
     const Eigen::MatrixXd all = sensitivities(tailed.t, dmp.constants, n, dmp.tau);
+    detail::FitSolution refined;
     detail::ceres_function<detail::FitTrajectorySpace>(detail::fit_trajectory_space_name)(
-        tailed, samples, options, dmp, amplitude, all);
+        tailed, samples, options, dmp, amplitude, all, refined);
+    if (refined.failed_dof >= 0)
+      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(refined.failed_dof)] +
+                         "' failed: " + refined.message);
+    for (int d = 0; d < dmp.dof_count(); ++d) {
+      const auto p = refined.solution.col(d);
+      dmp.y0[d] = p[0];
+      dmp.g[d] = p[1];
+      // The fit is linear in v = amplitude * w; with amplitude scaling, w follows the refined
+      // g - y0.
+      const double divisor =
+          dmp.constants.forcing_scale == ForcingScale::amplitude ? p[1] - p[0] : amplitude[d];
+      if (divisor == 0)
+        throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] +
+                           "' moved g onto y0; use " +
+                           parameter("forcing-scale", "the forcing scale") + " none");
+      dmp.w.col(d) = p.tail(n) / divisor;
+    }
   }
 
   finish_fit(demo, options, dmp);

@@ -1,8 +1,6 @@
 // The ceres fit's refinement in trajectory space, in libdmptk_ceres.so (ceres_module.hpp): the
 // one translation unit of the DMP fit that calls Ceres Solver.
 #include "ceres_module.hpp"
-#include "dmptk/core/error.hpp"
-#include "dmptk/core/io.hpp"
 #include "dmptk/core/table.hpp"
 #include "quiet_ceres.hpp"
 
@@ -10,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <memory>
 
 namespace dmptk {
@@ -71,72 +70,77 @@ double median(Eigen::VectorXd v) {
 // Samples from `measured` on are the rest tail, where the target is the goal itself: y(t) - g = 0.
 // `all`: the responses of y at the samples (fit.cpp's sensitivities()).
 extern "C" void dmptk_ceres_fit_trajectory_space(const Trajectory& demo, Eigen::Index measured,
-                                                 const FitOptions& options, Dmp& dmp,
+                                                 const FitOptions& options, const Dmp& dmp,
                                                  const Eigen::VectorXd& amplitude,
-                                                 const Eigen::MatrixXd& all) {
-  detail::quiet_ceres();
-  const int n = dmp.basis_size();
-  const int size = n + 2;
-  const Eigen::VectorXd z0_response = all.col(size);  // yd0 stays as the ls fit estimated it
-  Eigen::MatrixXd s = all.leftCols(size);
-  s.col(1).tail(demo.samples() - measured).array() -= 1.0;
-  // Row-major copy so that each residual sees its contiguous row.
-  const RowMatrix rows = s;
-  const double lambda = options.ridge * s.rightCols(n).squaredNorm() / n;  // trace of S^T S
-  for (int d = 0; d < dmp.dof_count(); ++d) {
-    Eigen::VectorXd p(size);
-    p[0] = dmp.y0[d];
-    p[1] = dmp.g[d];
-    p.tail(n) = dmp.w.col(d) * amplitude[d];
-    Eigen::VectorXd target = demo.y.col(d);
-    target.tail(demo.samples() - measured).setZero();
-    target -= z0_response * (dmp.tau * dmp.start_velocity(d));
-    const Eigen::VectorXd residual = s * p - target;
-    double scale = options.loss_scale;
-    if (scale < 0) {
-      const double sigma = 1.4826 * median((residual.array() - median(residual)).abs().matrix());
-      const double range =
-          demo.y.col(d).head(measured).maxCoeff() - demo.y.col(d).head(measured).minCoeff();
-      scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) *
-              std::max(sigma, 1e-9 * range + 1e-12);
+                                                 const Eigen::MatrixXd& all,
+                                                 detail::FitSolution& out) {
+  int d = 0;
+  try {
+    detail::quiet_ceres();
+    const int n = dmp.basis_size();
+    const int size = n + 2;
+    const Eigen::VectorXd z0_response = all.col(size);  // yd0 stays as the ls fit estimated it
+    Eigen::MatrixXd s = all.leftCols(size);
+    s.col(1).tail(demo.samples() - measured).array() -= 1.0;
+    // Row-major copy so that each residual sees its contiguous row.
+    const RowMatrix rows = s;
+    const double lambda = options.ridge * s.rightCols(n).squaredNorm() / n;  // trace of S^T S
+    out.solution.resize(size, dmp.dof_count());
+    for (d = 0; d < dmp.dof_count(); ++d) {
+      Eigen::VectorXd p(size);
+      p[0] = dmp.y0[d];
+      p[1] = dmp.g[d];
+      p.tail(n) = dmp.w.col(d) * amplitude[d];
+      Eigen::VectorXd target = demo.y.col(d);
+      target.tail(demo.samples() - measured).setZero();
+      target -= z0_response * (dmp.tau * dmp.start_velocity(d));
+      const Eigen::VectorXd residual = s * p - target;
+      double scale = options.loss_scale;
+      if (scale < 0) {
+        const double sigma =
+            1.4826 * median((residual.array() - median(residual)).abs().matrix());
+        const double range =
+            demo.y.col(d).head(measured).maxCoeff() - demo.y.col(d).head(measured).minCoeff();
+        scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) *
+                std::max(sigma, 1e-9 * range + 1e-12);
+      }
+      std::unique_ptr<ceres::LossFunction> loss;
+      if (options.loss == RobustLoss::huber) loss = std::make_unique<ceres::HuberLoss>(scale);
+      if (options.loss == RobustLoss::cauchy) loss = std::make_unique<ceres::CauchyLoss>(scale);
+      ceres::Problem::Options problem_options;
+      problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+      ceres::Problem problem(problem_options);
+      for (Eigen::Index j = 0; j < rows.rows(); ++j)
+        problem.AddResidualBlock(new SampleResidual(rows.row(j).data(), size, target[j]),
+                                 loss.get(), p.data());
+      if (lambda > 0)
+        problem.AddResidualBlock(new RidgeResidual(size, std::sqrt(lambda)), nullptr, p.data());
+      // Without a rest tail nothing separates g from the last weights: keep g at the last sample.
+      if (measured == demo.samples())
+        problem.SetManifold(p.data(), new ceres::SubsetManifold(size, {1}));
+      ceres::Solver::Options solver;
+      solver.linear_solver_type = ceres::DENSE_QR;
+      solver.max_num_iterations = options.max_iterations;
+      solver.function_tolerance = 1e-12;
+      solver.parameter_tolerance = 1e-12;
+      solver.gradient_tolerance = 1e-14;
+      solver.logging_type = ceres::SILENT;
+      solver.num_threads = 1;
+      ceres::Solver::Summary summary;
+      ceres::Solve(solver, &problem, &summary);
+      if (!summary.IsSolutionUsable() || !p.allFinite()) {
+        out.failed_dof = d;
+        out.message = summary.message;
+        return;
+      }
+      out.solution.col(d) = p;
     }
-    std::unique_ptr<ceres::LossFunction> loss;
-    if (options.loss == RobustLoss::huber) loss = std::make_unique<ceres::HuberLoss>(scale);
-    if (options.loss == RobustLoss::cauchy) loss = std::make_unique<ceres::CauchyLoss>(scale);
-    ceres::Problem::Options problem_options;
-    problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(problem_options);
-    for (Eigen::Index j = 0; j < rows.rows(); ++j)
-      problem.AddResidualBlock(new SampleResidual(rows.row(j).data(), size, target[j]), loss.get(),
-                               p.data());
-    if (lambda > 0)
-      problem.AddResidualBlock(new RidgeResidual(size, std::sqrt(lambda)), nullptr, p.data());
-    // Without a rest tail nothing separates g from the last weights: keep g at the last sample.
-    if (measured == demo.samples())
-      problem.SetManifold(p.data(), new ceres::SubsetManifold(size, {1}));
-    ceres::Solver::Options solver;
-    solver.linear_solver_type = ceres::DENSE_QR;
-    solver.max_num_iterations = options.max_iterations;
-    solver.function_tolerance = 1e-12;
-    solver.parameter_tolerance = 1e-12;
-    solver.gradient_tolerance = 1e-14;
-    solver.logging_type = ceres::SILENT;
-    solver.num_threads = 1;
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver, &problem, &summary);
-    if (!summary.IsSolutionUsable() || !p.allFinite())
-      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] +
-                         "' failed: " + summary.message);
-    dmp.y0[d] = p[0];
-    dmp.g[d] = p[1];
-    // The fit is linear in v = amplitude * w; with amplitude scaling, w follows the refined g - y0.
-    const double divisor =
-        dmp.constants.forcing_scale == ForcingScale::amplitude ? p[1] - p[0] : amplitude[d];
-    if (divisor == 0)
-      throw_data("", "ceres fit of DOF '" + dmp.dofs[static_cast<std::size_t>(d)] +
-                         "' moved g onto y0; use " +
-                         parameter("forcing-scale", "the forcing scale") + " none");
-    dmp.w.col(d) = p.tail(n) / divisor;
+  } catch (const std::exception& e) {
+    out.failed_dof = d;
+    out.message = e.what();
+  } catch (...) {
+    out.failed_dof = d;
+    out.message = "unknown error";
   }
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 
 #include <cmath>
+#include <limits>
 
 namespace dmptk {
 
@@ -23,6 +24,17 @@ Eigen::MatrixXd kernel_matrix(const Eigen::MatrixXd& x, const GpHyperparameters&
       k(a, b) = k(b, a) = h.signal_variance * std::exp(-0.5 * r2);
     }
   return k;
+}
+
+// For libdmptk_ceres.so's search (ceres_module.hpp): no exception into Ceres' frames.
+double log_marginal_likelihood_or_nan(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                                      const GpHyperparameters& hyper, double jitter,
+                                      Eigen::VectorXd* gradient) noexcept {
+  try {
+    return GaussianProcess::log_marginal_likelihood(x, y, hyper, jitter, gradient);
+  } catch (...) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 }  // namespace
@@ -95,7 +107,9 @@ GaussianProcess::GaussianProcess(const Eigen::MatrixXd& x, const Eigen::VectorXd
     const Eigen::VectorXd centre = logs(hyper_);
     detail::GpSearch search;
     detail::ceres_function<detail::OptimiseGp>(detail::optimise_gp_name)(
-        x_, y_, options_, centre, hyper_.noise_variance, search);
+        x_, y_, options_, centre, hyper_.noise_variance, log_marginal_likelihood_or_nan, search);
+    if (!search.error.empty())
+      throw_data("", "the GP's hyperparameter search failed: " + search.error);
     const double best = search.best;
     if (std::isfinite(best)) {
       converged_ = search.converged;

@@ -7,6 +7,7 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <exception>
 
 namespace dmptk {
 
@@ -16,16 +17,17 @@ namespace {
 class NegativeLogPosterior final : public ceres::FirstOrderFunction {
  public:
   NegativeLogPosterior(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const GpOptions& o,
-                       const Eigen::VectorXd& prior_centre)
-      : x_(x), y_(y), o_(o), centre_(prior_centre) {}
+                       const Eigen::VectorXd& prior_centre,
+                       detail::LogMarginalLikelihood* log_marginal_likelihood)
+      : x_(x), y_(y), o_(o), centre_(prior_centre), log_ml_(log_marginal_likelihood) {}
   int NumParameters() const override { return static_cast<int>(centre_.size()); }
   bool Evaluate(const double* p, double* cost, double* gradient) const override {
     for (int i = 0; i < NumParameters(); ++i)
       if (!(std::abs(p[i]) < 25))
         return false;  // beyond e^25 of any sensible scale: reject the step
     Eigen::VectorXd g;
-    const double ll = GaussianProcess::log_marginal_likelihood(
-        x_, y_, detail::gp_from_logs(p, x_.cols()), o_.jitter, gradient ? &g : nullptr);
+    const double ll =
+        log_ml_(x_, y_, detail::gp_from_logs(p, x_.cols()), o_.jitter, gradient ? &g : nullptr);
     if (!std::isfinite(ll)) return false;
     // Per example, so that the first line-search step is of sensible size.
     const double m = static_cast<double>(y_.size());
@@ -48,13 +50,16 @@ class NegativeLogPosterior final : public ceres::FirstOrderFunction {
   const Eigen::VectorXd& y_;
   const GpOptions& o_;
   Eigen::VectorXd centre_;
+  detail::LogMarginalLikelihood* log_ml_;
 };
 
 }  // namespace
 
 extern "C" void dmptk_ceres_optimise_gp(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
                                         const GpOptions& options, const Eigen::VectorXd& centre,
-                                        double noise_variance, detail::GpSearch& out) {
+                                        double noise_variance,
+                                        detail::LogMarginalLikelihood* log_marginal_likelihood,
+                                        detail::GpSearch& out) try {
   const Eigen::Index dims = x.cols();
   ceres::GradientProblemSolver::Options solver;
   solver.max_num_iterations = options.max_iterations;
@@ -62,7 +67,8 @@ extern "C" void dmptk_ceres_optimise_gp(const Eigen::MatrixXd& x, const Eigen::V
   solver.function_tolerance = 1e-12;
   solver.gradient_tolerance = 1e-10;
   detail::quiet_ceres();
-  ceres::GradientProblem problem(new NegativeLogPosterior(x, y, options, centre));
+  ceres::GradientProblem problem(
+      new NegativeLogPosterior(x, y, options, centre, log_marginal_likelihood));
   // The likelihood has several maxima (a smooth fit, or all noise): a few
   // starts, shorter length scales and more noise, keep the best.
   out.best = INFINITY;
@@ -79,6 +85,10 @@ extern "C" void dmptk_ceres_optimise_gp(const Eigen::MatrixXd& x, const Eigen::V
       out.message = out.converged ? "" : summary.message;
       out.logs = p;
     }
+} catch (const std::exception& e) {
+  out.error = e.what();
+} catch (...) {
+  out.error = "unknown error";
 }
 
 }  // namespace dmptk
