@@ -32,8 +32,8 @@ void* ceres_symbol(const char* name) {
   if (dladdr(reinterpret_cast<void*>(&ceres_symbol), &self) != 0 && self.dli_fname) {
     const std::string object = self.dli_fname;
     const auto slash = object.rfind('/');
-    in_library = object.find("libdmptk", slash == std::string::npos ? 0 : slash) !=
-                 std::string::npos;
+    in_library =
+        object.find("libdmptk", slash == std::string::npos ? 0 : slash) != std::string::npos;
     if (in_library && slash != std::string::npos)
       handle = open_module(object.substr(0, slash + 1) + file);
   }

@@ -97,8 +97,7 @@ extern "C" void dmptk_ceres_fit_trajectory_space(const Trajectory& demo, Eigen::
       const Eigen::VectorXd residual = s * p - target;
       double scale = options.loss_scale;
       if (scale < 0) {
-        const double sigma =
-            1.4826 * median((residual.array() - median(residual)).abs().matrix());
+        const double sigma = 1.4826 * median((residual.array() - median(residual)).abs().matrix());
         const double range =
             demo.y.col(d).head(measured).maxCoeff() - demo.y.col(d).head(measured).minCoeff();
         scale = (options.loss == RobustLoss::cauchy ? 2.385 : 1.345) *
