@@ -18,6 +18,7 @@ add_library(dmptk SHARED
   src/dmp/orientation.cpp
   src/dmp/pose.cpp
   src/dmp/quaternion.cpp
+  src/dmp/responses.cpp
   src/dmp/stepper.cpp
   src/dmp/theta.cpp
   src/generalize/database.cpp

@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 using namespace dmptk;
 
@@ -383,5 +387,134 @@ TEST(Fit, TheDefaultReproducesTheShippedDemonstrationsWithinFivePercentOfLsAndLw
       return (tail_ss.max(0) / (rows - d.samples())).sqrt() / range.array();
     };
     EXPECT_LE(tail_error(a).maxCoeff(), 1.15 * tail_error(b).maxCoeff()) << name;
+  }
+}
+
+namespace {
+
+// The traj fit built the plain way, independently of fit.cpp: each unit DMP (y0 = 1, g = 1,
+// one weight 1, z0 = 1; the others 0) rolled out by the public Integrator at the samples and
+// the rest tail gives one column of S, and the ridge least-squares problem
+//   min |W^1/2 (S_u u - r)|^2 + lambda |v|^2,  u = (v, z0 when moving), r = y - a y0 - c g,
+// is solved by Householder QR of [W^1/2 S_u; sqrt(lambda) (I 0)] (no normal equations).
+// Returns u (basis [+ 1] x DOF).
+Eigen::MatrixXd explicit_traj_solution(const Trajectory& d, const FitOptions& o) {
+  const Eigen::Index samples = d.samples();
+  const double tau = d.t[samples - 1] - d.t[0];
+  const auto tail =
+      static_cast<Eigen::Index>(std::floor(o.rest_tail * static_cast<double>(samples - 1) + 1e-9));
+  Eigen::VectorXd t(samples + tail);
+  t.head(samples) = d.t;
+  for (Eigen::Index k = 1; k <= tail; ++k)
+    t[samples + k - 1] = d.t[samples - 1] + static_cast<double>(k) * tau / (samples - 1.0);
+  const Eigen::VectorXd yd0 = initial_velocity(d, o);
+  const bool moving = yd0.size() && (yd0.array() != 0).any();
+  const int n = o.basis, unknowns = n + (moving ? 1 : 0);
+  const auto response = [&](int which) {  // 0: y0, 1: g, 2..n+1: v, n+2: z0
+    Dmp unit;
+    unit.constants = o.constants;
+    unit.constants.forcing_scale = ForcingScale::none;
+    unit.tau = tau;
+    unit.dofs = {"unit"};
+    unit.y0 = Eigen::VectorXd::Constant(1, which == 0 ? 1 : 0);
+    unit.g = Eigen::VectorXd::Constant(1, which == 1 ? 1 : 0);
+    unit.w = Eigen::MatrixXd::Zero(n, 1);
+    if (which >= 2 && which < n + 2) unit.w(which - 2, 0) = 1;
+    if (which == n + 2) unit.yd0 = Eigen::VectorXd::Constant(1, 1 / tau);
+    Eigen::MatrixXd y;
+    Integrator().positions_at(unit, t, y);
+    return Eigen::VectorXd(y.col(0));
+  };
+  const Eigen::VectorXd a = response(0), c = response(1);
+  Eigen::MatrixXd s(t.size(), unknowns);
+  for (int k = 0; k < unknowns; ++k) s.col(k) = response(k + 2);
+  const Eigen::VectorXd y0 = d.y.row(0).transpose(), g = d.y.row(samples - 1).transpose();
+  Eigen::MatrixXd r(t.size(), d.dof_count());
+  r.topRows(samples) = d.y;
+  r.bottomRows(tail).rowwise() = g.transpose();
+  r -= a * y0.transpose() + c * g.transpose();
+  Eigen::VectorXd root_w = Eigen::VectorXd::Ones(t.size());
+  root_w.tail(tail).setConstant(std::sqrt(o.rest_weight));
+  const Eigen::MatrixXd ws = root_w.asDiagonal() * s;
+  const double lambda = o.ridge * ws.leftCols(n).squaredNorm() / n;
+  Eigen::MatrixXd big = Eigen::MatrixXd::Zero(t.size() + n, unknowns),
+                  rhs = Eigen::MatrixXd::Zero(t.size() + n, d.dof_count());
+  big.topRows(t.size()) = ws;
+  big.bottomLeftCorner(n, n) = std::sqrt(lambda) * Eigen::MatrixXd::Identity(n, n);
+  rhs.topRows(t.size()) = root_w.asDiagonal() * r;
+  return big.householderQr().solve(rhs);
+}
+
+}  // namespace
+
+TEST(Fit, TrajGivesTheWeightsOfTheExplicitLeastSquaresOverTheIntegratorsResponses) {
+  // fit.cpp never makes S: it integrates the unit responses together and folds each row into
+  // the normal equations. Against the explicit S and QR, only rounding may differ (measured
+  // 2026-12-18: at most 9e-13 of the largest weight up to 25 basis functions, 2.2e-10 at 100,
+  // whose normal equations are worse conditioned; the positions 3.6e-13 of the range).
+  struct Case {
+    const char* what;
+    Trajectory d;
+    FitOptions o;
+    double tolerance = 1e-11;  // of the weights, relative to the largest
+  };
+  std::vector<Case> cases;
+  const auto add = [&](const char* what, const Trajectory& d, int basis, double tail, double w,
+                       double ridge) {
+    FitOptions o;
+    o.basis = basis;
+    o.rest_tail = tail;
+    o.rest_weight = w;
+    o.ridge = ridge;
+    cases.push_back({what, d, o, 1e-11});
+  };
+  add("default, 10 basis", demo(1000, 1.998), 10, 0.5, 0.3, 1e-9);
+  add("25 basis, tail weight 1", demo(1000, 1.998), 25, 0.5, 1, 1e-9);
+  add("100 basis, no tail", demo(2000, 1.998), 100, 0, 0.3, 1e-6);
+  cases.back().tolerance = 2e-9;
+  add("min-jerk.csv", read_demo("min-jerk.csv"), 10, 0.5, 0.3, 1e-9);
+  add("joints-7dof-500hz.csv, 25 basis", read_demo("joints-7dof-500hz.csv"), 25, 0.5, 0.3, 1e-9);
+  {
+    Trajectory moving;  // starts at 2 range/s: the fit has z0 as an unknown too
+    moving.dofs = {"x"};
+    moving.t = Eigen::VectorXd::LinSpaced(501, 0, 1);
+    moving.y = (2 * moving.t.array() - 2 * moving.t.array().cube() +
+                moving.t.array().square().square())
+                   .matrix();
+    add("moving start", moving, 10, 0.5, 0.3, 1e-9);
+  }
+  {
+    // 40 irregular samples: intervals longer than the integrator's step are split into
+    // several internal steps, each with its own step map.
+    Trajectory coarse = demo(40, 1.5);
+    Rng rng(7);
+    for (Eigen::Index i = 1; i + 1 < coarse.samples(); ++i) coarse.t[i] += 0.01 * rng.uniform();
+    add("40 irregular samples", coarse, 10, 1.2, 0.5, 1e-9);
+  }
+  for (const Case& c : cases) {
+    const Dmp m = fit_dmp(c.d, c.o);
+    const Eigen::MatrixXd u = explicit_traj_solution(c.d, c.o);
+    const int n = c.o.basis;
+    const double scale = u.topRows(n).cwiseAbs().maxCoeff();
+    const double tolerance = c.tolerance;
+    EXPECT_LE((m.w - u.topRows(n)).cwiseAbs().maxCoeff(), tolerance * scale) << c.what;
+    ASSERT_EQ(m.yd0.size() > 0, u.rows() > n) << c.what;
+    if (u.rows() > n) {
+      const Eigen::VectorXd z0 = u.row(n).transpose();
+      EXPECT_LE((m.yd0 * m.tau - z0).cwiseAbs().maxCoeff(), tolerance * z0.cwiseAbs().maxCoeff())
+          << c.what;
+    }
+    // The movements the two give, at the samples: far closer than the weights.
+    Dmp e = m;
+    e.w = u.topRows(n);
+    if (u.rows() > n) e.yd0 = u.row(n).transpose() / m.tau;
+    Eigen::MatrixXd ym, ye;
+    Integrator().positions_at(m, c.d.t, ym);
+    Integrator().positions_at(e, c.d.t, ye);
+    const double range = (c.d.y.colwise().maxCoeff() - c.d.y.colwise().minCoeff()).maxCoeff();
+    EXPECT_LE((ym - ye).cwiseAbs().maxCoeff(), 2e-12 * range) << c.what;
+    std::printf("%-34s weights %.2e, positions %.2e (relative)\n", c.what,
+                (m.w - u.topRows(n)).cwiseAbs().maxCoeff() / scale,
+                (ym - ye).cwiseAbs().maxCoeff() / range);
   }
 }

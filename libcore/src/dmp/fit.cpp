@@ -6,6 +6,7 @@
 #include "dmptk/dmp/integrator.hpp"
 
 #include "ceres_module.hpp"
+#include "responses.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -125,39 +126,22 @@ Eigen::Index tail_samples(double rest_tail, Eigen::Index samples) {
 }
 
 // The traj fit: the sample times followed by `tail` samples of rest at the mean interval; the
-// responses S of the integrator to y0, g, each v_k and z0 there; then one ridge least-squares
-// problem for all DOFs at once (S is the same for every DOF): in v, and in z0 too when the
-// DMP starts moving (then dmp.yd0 is set to the fitted z0 / tau). Returns v.
+// responses S of the integrator to y0, g, each v_k and z0 there, folded into the normal
+// equations as they are integrated (responses.hpp); then one ridge least-squares problem for
+// all DOFs at once (S is the same for every DOF): in v, and in z0 too when the DMP starts
+// moving (then dmp.yd0 is set to the fitted z0 / tau). Returns v.
 Eigen::MatrixXd fit_traj(const Trajectory& demo, Eigen::Index tail, const FitOptions& options,
                          Dmp& dmp) {
   const Eigen::Index samples = demo.samples();
   const int n = options.basis;  // (dmp.w is not made yet)
-  Eigen::VectorXd t(samples + tail);
-  t.head(samples) = demo.t;
   const double dt = dmp.tau / static_cast<double>(samples - 1);
-  for (Eigen::Index k = 1; k <= tail; ++k)
-    t[samples + k - 1] = demo.t[samples - 1] + static_cast<double>(k) * dt;
-  const Eigen::MatrixXd s = sensitivities(t, dmp.constants, n, dmp.tau);
-  // Targets less the free response: r_j = y_j - a_j y0 - c_j g (in the tail y_j = g).
-  Eigen::MatrixXd r(t.size(), dmp.dof_count());
-  r.topRows(samples) = demo.y;
-  r.bottomRows(tail).rowwise() = dmp.g.transpose();
-  r -= s.col(0) * dmp.y0.transpose() + s.col(1) * dmp.g.transpose();
   const bool moving = dmp.starts_moving();
-  const int unknowns = n + (moving ? 1 : 0);
-  const auto responses = s.middleCols(2, unknowns);  // v_1..v_N, then z0
-  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(unknowns, unknowns);
-  Eigen::MatrixXd rhs;
-  if (options.rest_weight == 1 || tail == 0) {
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(responses.transpose());
-    rhs = responses.transpose() * r;
-  } else {  // sum over the samples + rest_weight * sum over the tail
-    const auto demo_rows = responses.topRows(samples), tail_rows = responses.bottomRows(tail);
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(demo_rows.transpose());
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(tail_rows.transpose(), options.rest_weight);
-    rhs = demo_rows.transpose() * r.topRows(samples) +
-          options.rest_weight * (tail_rows.transpose() * r.bottomRows(tail));
-  }
+  // sum over the samples + rest_weight * sum over the tail
+  detail::TrajEquations eq =
+      detail::traj_normal_equations(demo, tail, dt, dmp.constants, n, dmp.tau, dmp.y0, dmp.g,
+                                    moving, tail == 0 ? 1.0 : options.rest_weight);
+  Eigen::MatrixXd& normal = eq.normal;
+  const Eigen::MatrixXd& rhs = eq.rhs;
   // The ridge on the weights only: lambda = ridge * trace(S_v^T S_v) / N, as for ls.
   const double lambda = options.ridge * normal.diagonal().head(n).sum() / n;
   if (!std::isfinite(lambda))
