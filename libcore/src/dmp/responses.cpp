@@ -1,6 +1,8 @@
 // The traj fit's unit responses, integrated together, and its normal equations on the fly.
-// Each operation is the one Integrator::integrate does for a unit DOF (integrator.cpp), so the
-// responses are the integrator's; only the order of the sums of the normal equations differs.
+// The grid, the points, the step maps and the Hermite interpolation are Integrator::integrate's
+// (integrator.cpp) for a unit DOF; the step's input Gamma [u0, h u0', u1, h u1'] is summed per
+// grid value, with coefficients shared by every unit DOF, so the responses are the integrator's
+// up to rounding.
 #include "responses.hpp"
 
 #include "dmptk/core/error.hpp"
@@ -13,128 +15,142 @@ namespace dmptk::detail {
 
 namespace {
 
-// The forcing grid of the unit DOFs of the weights: the uniform grid of Integrator's
-// forcing_on_grid over [0, s_last] in phase time, whose DOF k has f = phi_k x (eq. 4 with
-// w = e_k) and df/ds. Its rows are made a block at a time as the integration reaches them, as
-// row-major arrays padded to `stride` DOFs (zeros), so that a row is contiguous.
+// The unit DOFs, in the order of the state arrays: the weights v_1..v_N, z0, y0, g (then zeros
+// up to an even count, so that the loops over them are whole SSE2 packets).
+struct Units {
+  int n, z0, y0, g, count;
+  explicit Units(int basis)
+      : n(basis), z0(basis), y0(basis + 1), g(basis + 2), count((basis + 3 + 1) / 2 * 2) {}
+};
+
+// The forcing grid of the unit DOFs: the uniform grid of Integrator's forcing_on_grid over
+// [0, s_last] in phase time. Weight k has f = phi_k x (eq. 4 with w = e_k) and df/ds; g has the
+// constant input alpha_z beta_z (f = alpha_z beta_z, df = 0: its cubic is that constant); y0
+// and z0 have none. Its rows are made a block at a time as the integration reaches them, each
+// row contiguous (`units.count` values).
 class UnitForcingGrid {
  public:
-  UnitForcingGrid(int basis, const DmpConstants& constants, double s_last)
-      : basis_(basis, constants), n_(basis), stride_((basis + 1) / 2 * 2) {
+  UnitForcingGrid(const Units& units, const DmpConstants& constants, double s_last)
+      : units_(units), basis_(units.n, constants) {
     cells_ = std::max<Eigen::Index>(
-        1, static_cast<Eigen::Index>(std::ceil(s_last / max_phase_step(basis) - 1e-9)));
+        1, static_cast<Eigen::Index>(std::ceil(s_last / max_phase_step(units.n) - 1e-9)));
     cell_ = s_last / static_cast<double>(cells_);
     grid_.resize(cells_ + 1);
     for (Eigen::Index i = 0; i <= cells_; ++i)
       grid_[i] = i == cells_ ? s_last : static_cast<double>(i) * cell_;
     x_ = (-constants.alpha_x * grid_.array()).exp();  // eq. (3) solved, as the integrator
     alpha_x_ = constants.alpha_x;
-    block_ = std::clamp<Eigen::Index>(65536 / basis, 8, 512);
+    constant_ = constants.alpha_z * constants.beta_z;
+    block_ = std::clamp<Eigen::Index>(65536 / units.n, 8, 512);
   }
 
   Eigen::Index cells() const { return cells_; }
   double cell() const { return cell_; }
   double node(Eigen::Index i) const { return grid_[i]; }
-  int stride() const { return stride_; }
 
-  // f and df/ds of every unit DOF at grid row i or i + 1 after reach(i).
-  const double* f(Eigen::Index i) const { return f_.data() + (i - start_) * stride_; }
-  const double* df(Eigen::Index i) const { return df_.data() + (i - start_) * stride_; }
-  // Makes the block that holds rows i and i + 1 (when i + 1 is a row).
-  void reach(Eigen::Index i) {
-    if (start_ >= 0 && i >= start_ && std::min(i + 1, cells_) < start_ + length_) return;
-    start_ = i;
-    length_ = std::min(block_, cells_ + 1 - i);
+  // Makes the block that holds rows first to last.
+  void reach(Eigen::Index first, Eigen::Index last) {
+    if (start_ >= 0 && first >= start_ && last < start_ + length_) return;
+    start_ = first;
+    length_ = std::min(std::max(block_, last - first + 1), cells_ + 1 - first);
     block_x_ = x_.segment(start_, length_);
     basis_.normalised(block_x_, phi_, dphi_, sum_, dsum_);
-    f_.setZero(length_ * stride_);
-    df_.setZero(length_ * stride_);
+    const int count = units_.count;
+    f_.setZero(length_ * count);
+    df_.setZero(length_ * count);
     for (Eigen::Index r = 0; r < length_; ++r) {
       const double x = block_x_[r];
-      for (int k = 0; k < n_; ++k) {
+      double* f = f_.data() + r * count;
+      double* df = df_.data() + r * count;
+      for (int k = 0; k < units_.n; ++k) {
         // df/ds = (phi + x dphi/dx) dx/ds with dx/ds = -alpha_x x; f = x phi (eq. 4).
-        df_[r * stride_ + k] = (phi_(r, k) + x * dphi_(r, k)) * (-alpha_x_ * x);
-        f_[r * stride_ + k] = phi_(r, k) * x;
+        df[k] = (phi_(r, k) + x * dphi_(r, k)) * (-alpha_x_ * x);
+        f[k] = phi_(r, k) * x;
       }
+      f[units_.g] = constant_;
     }
   }
+  // f and df/ds of every unit DOF at grid row i, in the block made by reach.
+  const double* f(Eigen::Index i) const { return f_.data() + (i - start_) * units_.count; }
+  const double* df(Eigen::Index i) const { return df_.data() + (i - start_) * units_.count; }
 
  private:
+  Units units_;
   Basis basis_;
-  int n_;
-  int stride_;
   Eigen::Index cells_ = 1, block_ = 512, start_ = -1, length_ = 0;
-  double cell_ = 1, alpha_x_ = 2;
+  double cell_ = 1, alpha_x_ = 2, constant_ = 0;
   Eigen::VectorXd grid_, x_, block_x_, sum_, dsum_;
   Eigen::MatrixXd phi_, dphi_;
   Eigen::VectorXd f_, df_;
 };
 
-// The Hermite weights of the integrator's forcing_on_grid at relative position u in a cell.
-struct Hermite {
-  double w[8];
-  Hermite(double u, double cell) {
+// A point of the integration: its forcing-grid cell and the integrator's Hermite weights there,
+// as coefficients of the cell's four grid values for u (f) and for u' (df/ds).
+struct Point {
+  Eigen::Index cell = 0;
+  double value[4] = {1, 0, 0, 0}, slope[4] = {0, 0, 0, 0};  // on f_i, df_i, f_{i+1}, df_{i+1}
+  Point() = default;
+  Point(Eigen::Index i, double u, double cell_size, double inverse_cell) : cell(i) {
     const double u2 = u * u, u3 = u2 * u;
-    w[1] = 2 * u3 - 3 * u2 + 1;
-    w[2] = (u3 - 2 * u2 + u) * cell;
-    w[3] = 3 * u2 - 2 * u3;
-    w[4] = (u3 - u2) * cell;
-    w[5] = (6 * u2 - 6 * u) / cell;
-    w[6] = 3 * u2 - 4 * u + 1;
-    w[7] = 3 * u2 - 2 * u;
+    value[0] = 2 * u3 - 3 * u2 + 1;
+    value[1] = (u3 - 2 * u2 + u) * cell_size;
+    value[2] = 3 * u2 - 2 * u3;
+    value[3] = (u3 - u2) * cell_size;
+    const double d = (6 * u2 - 6 * u) * inverse_cell;
+    slope[0] = d;
+    slope[1] = 3 * u2 - 4 * u + 1;
+    slope[2] = -d;
+    slope[3] = 3 * u2 - 2 * u;
   }
 };
 
-// One step of every unit DOF of the weights (padded to `count`): the forcing term at the step's
-// end is interpolated from its cell's grid rows (f0, d0: row i; f1, d1: row i + 1), then
-// [y; z] <- Phi [y; z] + Gamma [u0, h u0', u1, h u1'] with u = f (their constant part is 0), and
-// f, df become the end's.
-void step_weights(int count, const Hermite& hw, const double* __restrict f0,
-                  const double* __restrict d0, const double* __restrict f1,
-                  const double* __restrict d1, const Integrator::StepMap& map, double h,
-                  double* __restrict y, double* __restrict z, double* __restrict f,
-                  double* __restrict df) {
-  const double h1 = hw.w[1], h2 = hw.w[2], h3 = hw.w[3], h4 = hw.w[4], h5 = hw.w[5],
-               h6 = hw.w[6], h7 = hw.w[7];
+// [y; z] <- Phi [y; z] + Gamma [u0, h u0', u1, h u1'] for every unit DOF, the input summed over
+// the grid values of the cells of the step's two ends: in = c0 . (rows of a) + c1 . (rows of b).
+// With both ends in one cell (b = nullptr) the coefficients are added first.
+void step_units(int count, const Integrator::StepMap& map, double h, const Point& start,
+                const Point& end, const UnitForcingGrid& grid, double* __restrict y,
+                double* __restrict z) {
+  const auto& gm = map.gamma;
+  const double y1 = gm(0, 1) * h, z1 = gm(1, 1) * h, y3 = gm(0, 3) * h, z3 = gm(1, 3) * h;
+  double cy[8], cz[8];  // on the start's four grid values, then the end's
+  for (int q = 0; q < 4; ++q) {
+    cy[q] = gm(0, 0) * start.value[q] + y1 * start.slope[q];
+    cz[q] = gm(1, 0) * start.value[q] + z1 * start.slope[q];
+    cy[4 + q] = gm(0, 2) * end.value[q] + y3 * end.slope[q];
+    cz[4 + q] = gm(1, 2) * end.value[q] + z3 * end.slope[q];
+  }
   const double p00 = map.phi(0, 0), p01 = map.phi(0, 1), p10 = map.phi(1, 0),
                p11 = map.phi(1, 1);
-  const auto& gm = map.gamma;
-  const double g00 = gm(0, 0), g01 = gm(0, 1), g02 = gm(0, 2), g03 = gm(0, 3), g10 = gm(1, 0),
-               g11 = gm(1, 1), g12 = gm(1, 2), g13 = gm(1, 3);
+  const double* __restrict f0 = grid.f(start.cell);
+  const double* __restrict d0 = grid.df(start.cell);
+  const double* __restrict f1 = grid.f(start.cell + 1);
+  const double* __restrict d1 = grid.df(start.cell + 1);
+  if (end.cell == start.cell) {
+    const double a0 = cy[0] + cy[4], a1 = cy[1] + cy[5], a2 = cy[2] + cy[6], a3 = cy[3] + cy[7];
+    const double b0 = cz[0] + cz[4], b1 = cz[1] + cz[5], b2 = cz[2] + cz[6], b3 = cz[3] + cz[7];
+    for (int k = 0; k < count; ++k) {
+      const double iy = a0 * f0[k] + a1 * d0[k] + a2 * f1[k] + a3 * d1[k];
+      const double iz = b0 * f0[k] + b1 * d0[k] + b2 * f1[k] + b3 * d1[k];
+      const double yk = y[k], zk = z[k];
+      y[k] = p00 * yk + p01 * zk + iy;
+      z[k] = p10 * yk + p11 * zk + iz;
+    }
+    return;
+  }
+  const double* __restrict e0 = grid.f(end.cell);
+  const double* __restrict g0 = grid.df(end.cell);
+  const double* __restrict e1 = grid.f(end.cell + 1);
+  const double* __restrict g1 = grid.df(end.cell + 1);
   for (int k = 0; k < count; ++k) {
-    const double fe = h1 * f0[k] + h2 * d0[k] + h3 * f1[k] + h4 * d1[k];
-    const double de = h5 * (f0[k] - f1[k]) + h6 * d0[k] + h7 * d1[k];
-    const double a = f[k], b = h * df[k], c = fe, e = h * de;
+    const double iy = (cy[0] * f0[k] + cy[1] * d0[k] + cy[2] * f1[k] + cy[3] * d1[k]) +
+                      (cy[4] * e0[k] + cy[5] * g0[k] + cy[6] * e1[k] + cy[7] * g1[k]);
+    const double iz = (cz[0] * f0[k] + cz[1] * d0[k] + cz[2] * f1[k] + cz[3] * d1[k]) +
+                      (cz[4] * e0[k] + cz[5] * g0[k] + cz[6] * e1[k] + cz[7] * g1[k]);
     const double yk = y[k], zk = z[k];
-    y[k] = p00 * yk + p01 * zk + (g00 * a + g01 * b + g02 * c + g03 * e);
-    z[k] = p10 * yk + p11 * zk + (g10 * a + g11 * b + g12 * c + g13 * e);
-    f[k] = fe;
-    df[k] = de;
+    y[k] = p00 * yk + p01 * zk + iy;
+    z[k] = p10 * yk + p11 * zk + iz;
   }
 }
-
-// The forcing term of every unit DOF of the weights at point s (the start).
-void forcing_at(int count, const Hermite& hw, const double* f0, const double* d0,
-                const double* f1, const double* d1, double* f, double* df) {
-  for (int k = 0; k < count; ++k) {
-    f[k] = hw.w[1] * f0[k] + hw.w[2] * d0[k] + hw.w[3] * f1[k] + hw.w[4] * d1[k];
-    df[k] = hw.w[5] * (f0[k] - f1[k]) + hw.w[6] * d0[k] + hw.w[7] * d1[k];
-  }
-}
-
-// A unit DOF without forcing (y0, z0) or with the constant input alpha_z beta_z (g).
-struct Unforced {
-  double y, z, constant;
-  void step(const Integrator::StepMap& m) {
-    const double a = constant + 0.0, b = 0.0, c = constant + 0.0, e = 0.0;
-    const double yk = y, zk = z;
-    const auto& gm = m.gamma;
-    y = m.phi(0, 0) * yk + m.phi(0, 1) * zk +
-        (gm(0, 0) * a + gm(0, 1) * b + gm(0, 2) * c + gm(0, 3) * e);
-    z = m.phi(1, 0) * yk + m.phi(1, 1) * zk +
-        (gm(1, 0) * a + gm(1, 1) * b + gm(1, 2) * c + gm(1, 3) * e);
-  }
-};
 
 }  // namespace
 
@@ -144,84 +160,83 @@ TrajEquations traj_normal_equations(const Trajectory& demo, Eigen::Index tail, d
                                     bool moving, double rest_weight) {
   const Eigen::Index samples = demo.samples(), rows = samples + tail;
   const Eigen::Index dofs = demo.y.cols();
+  const Units units(basis);
   const int n = basis, unknowns = n + (moving ? 1 : 0);
-  const double t0 = demo.t[0];
-  const auto phase_time = [&](Eigen::Index j) {  // of row j, as the integrator's sample_s
+  const double t0 = demo.t[0], inverse_tau = 1 / tau;
+  const auto phase_time = [&](Eigen::Index j) {  // of row j: the integrator's sample_s
     const double t = j < samples ? demo.t[j]
                                  : demo.t[samples - 1] + static_cast<double>(j - samples + 1) *
                                                              tail_dt;
-    return (t - t0) / tau;
+    return (t - t0) * inverse_tau;
   };
-  const double az = constants.alpha_z, bz = constants.beta_z;
   const double max_step = max_phase_step(n);
-  UnitForcingGrid grid(n, constants, phase_time(rows - 1));
-  const int stride = grid.stride();
-  const double cell = grid.cell();
+  UnitForcingGrid grid(units, constants, phase_time(rows - 1));
+  const double cell = grid.cell(), inverse_cell = 1 / cell;
   const Eigen::Index cells = grid.cells();
 
-  // The state of the unit DOFs: the weights' (padded), then y0's, g's and z0's.
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(stride), z = Eigen::VectorXd::Zero(stride), f(stride),
-                  df(stride);
-  Unforced unit_y0{1, tau * 0.0, 0}, unit_g{0, tau * 0.0, az * bz * 1.0},
-      unit_z0{0, tau * (1 / tau), 0};
-  Eigen::Index i = 0;  // the current forcing-grid cell
-  {
-    const double u = std::clamp((0.0 - grid.node(0)) / cell, 0.0, 1.0);
-    grid.reach(0);
-    forcing_at(stride, Hermite(u, cell), grid.f(0), grid.df(0), grid.f(1), grid.df(1), f.data(),
-               df.data());
-  }
+  // The unit DOFs' state: y0 = 1 for y0's, z(0) = tau yd0 = 1 for z0's (yd0 = 1 / tau).
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(units.count), z = Eigen::VectorXd::Zero(units.count);
+  y[units.y0] = 1;
+  z[units.z0] = tau * (1 / tau);
 
-  // Rows are gathered in blocks (row-major: a row is contiguous) and folded into the normal
-  // equations a block at a time, never across the end of the demonstration (its weight).
-  const Eigen::Index block = std::clamp<Eigen::Index>(16384 / (unknowns + 1), 16, 256);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> s_block(block, unknowns);
-  Eigen::MatrixXd r_block(block, dofs);
-  TrajEquations eq;
-  eq.normal = Eigen::MatrixXd::Zero(unknowns, unknowns);
-  eq.rhs = Eigen::MatrixXd::Zero(unknowns, dofs);
+  // Rows [s_j, r_j] are gathered in blocks X (row-major: a row is contiguous) and folded into
+  // [S^T W S, S^T W R] += w S_b^T X a block at a time (one product), never across the end of
+  // the demonstration (its weight).
+  const Eigen::Index width = unknowns + dofs;
+  const Eigen::Index block = std::clamp<Eigen::Index>(32768 / width, 16, 1024);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x_block(block, width);
+  Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(unknowns, width);
   Eigen::Index filled = 0;
   const auto flush = [&](double weight) {
     if (filled == 0) return;
-    const auto s = s_block.topRows(filled);
-    eq.normal.selfadjointView<Eigen::Lower>().rankUpdate(s.transpose(), weight);
-    eq.rhs.noalias() += weight * (s.transpose() * r_block.topRows(filled));
+    const auto x = x_block.topRows(filled);
+    if (weight == 1)
+      sums.noalias() += x.leftCols(unknowns).transpose() * x;
+    else
+      sums.noalias() += weight * (x.leftCols(unknowns).transpose() * x);
     filled = 0;
   };
   const auto record = [&](Eigen::Index j) {
-    for (int k = 0; k < n; ++k) s_block(filled, k) = y[k];
-    if (moving) s_block(filled, n) = unit_z0.y;
+    double* row = x_block.row(filled).data();
+    for (int k = 0; k < unknowns; ++k) row[k] = y[k];
     // Targets less the free response: r_j = y_j - (a_j y0 + c_j g); in the tail y_j = g.
+    const double a = y[units.y0], c = y[units.g];
     for (Eigen::Index d = 0; d < dofs; ++d)
-      r_block(filled, d) =
-          (j < samples ? demo.y(j, d) : g[d]) - (unit_y0.y * y0[d] + unit_g.y * g[d]);
+      row[unknowns + d] = (j < samples ? demo.y(j, d) : g[d]) - (a * y0[d] + c * g[d]);
     if (++filled == block || j + 1 == samples) flush(j < samples ? 1.0 : rest_weight);
   };
   record(0);
 
-  Integrator::StepMap map;
+  Integrator::StepMap map;  // made at the first step (h = -1)
+  map.phi.setZero();
+  map.gamma.setZero();
   double s0 = 0;
+  Eigen::Index i = 0;  // the current forcing-grid cell
+  const auto point = [&](double s) {
+    while (i + 1 < cells && s > grid.node(i + 1)) ++i;
+    return Point(i, std::clamp((s - grid.node(i)) * inverse_cell, 0.0, 1.0), cell, inverse_cell);
+  };
+  Point start = point(0);
   for (Eigen::Index j = 1; j < rows; ++j) {
     const double s1 = phase_time(j), hs = s1 - s0;
     if (!(hs > 0)) throw_data("", "internal: sample times must increase");
     const int m = hs <= max_step ? 1 : static_cast<int>(std::ceil(hs / max_step - 1e-9));
-    const double h = (s1 - s0) / m;
-    if (!(std::abs(h - map.h) <= 1e-9 * h)) map = Integrator::step_map(az, bz, h);
+    const double h = m == 1 ? hs : hs / m;
+    if (!(std::abs(h - map.h) <= 1e-9 * h)) map = Integrator::step_map(constants.alpha_z,
+                                                                       constants.beta_z, h);
     for (int q = 1; q <= m; ++q) {
-      const double s = q < m ? s0 + q * ((s1 - s0) / m) : s1;
-      while (i + 1 < cells && s > grid.node(i + 1)) ++i;
-      const double u = std::clamp((s - grid.node(i)) / cell, 0.0, 1.0);
-      grid.reach(i);
-      step_weights(stride, Hermite(u, cell), grid.f(i), grid.df(i), grid.f(i + 1),
-                   grid.df(i + 1), map, h, y.data(), z.data(), f.data(), df.data());
-      unit_y0.step(map);
-      unit_g.step(map);
-      unit_z0.step(map);
+      const Point end = point(q < m ? s0 + q * ((s1 - s0) / m) : s1);
+      grid.reach(start.cell, end.cell + 1);
+      step_units(units.count, map, h, start, end, grid, y.data(), z.data());
+      start = end;
     }
     record(j);
     s0 = s1;
   }
   flush(rest_weight);
+  TrajEquations eq;
+  eq.normal = sums.leftCols(unknowns);
+  eq.rhs = sums.rightCols(dofs);
   return eq;
 }
 
