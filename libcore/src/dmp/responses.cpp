@@ -107,6 +107,11 @@ struct Point {
 // [y; z] <- Phi [y; z] + Gamma [u0, h u0', u1, h u1'] for every unit DOF, the input summed over
 // the grid values of the cells of the step's two ends: in = c0 . (rows of a) + c1 . (rows of b).
 // With both ends in one cell (b = nullptr) the coefficients are added first.
+// On x86-64 also compiled for AVX (chosen at run time when the processor has it): the same
+// operations in the same order on 4 DOFs at a time instead of 2 (no FMA, so the same numbers).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx", "default")))
+#endif
 void step_units(int count, const Integrator::StepMap& map, double h, const Point& start,
                 const Point& end, const UnitForcingGrid& grid, double* __restrict y,
                 double* __restrict z) {
