@@ -131,8 +131,7 @@ void step_units(int count, const Integrator::StepMap& map, double h, const Point
     cy[4 + q] = gm(0, 2) * end.value[q] + y3 * end.slope[q];
     cz[4 + q] = gm(1, 2) * end.value[q] + z3 * end.slope[q];
   }
-  const double p00 = map.phi(0, 0), p01 = map.phi(0, 1), p10 = map.phi(1, 0),
-               p11 = map.phi(1, 1);
+  const double p00 = map.phi(0, 0), p01 = map.phi(0, 1), p10 = map.phi(1, 0), p11 = map.phi(1, 1);
   const double* __restrict f0 = grid.f(start.cell);
   const double* __restrict d0 = grid.df(start.cell);
   const double* __restrict f1 = grid.f(start.cell + 1);
@@ -175,10 +174,10 @@ TrajEquations traj_normal_equations(const Trajectory& demo, Eigen::Index tail, d
   const Units units(basis);
   const int n = basis, unknowns = n + (moving ? 1 : 0);
   const double t0 = demo.t[0], inverse_tau = 1 / tau;
-  const auto phase_time = [&](Eigen::Index j) {  // of row j: the integrator's sample_s
-    const double t = j < samples ? demo.t[j]
-                                 : demo.t[samples - 1] + static_cast<double>(j - samples + 1) *
-                                                             tail_dt;
+  const auto phase_time = [&](Eigen::Index j) {  // of row j: the integrator's sample_s (rounding)
+    const double t = j < samples
+                         ? demo.t[j]
+                         : demo.t[samples - 1] + static_cast<double>(j - samples + 1) * tail_dt;
     return (t - t0) * inverse_tau;
   };
   const double max_step = max_phase_step(n);
@@ -235,8 +234,8 @@ TrajEquations traj_normal_equations(const Trajectory& demo, Eigen::Index tail, d
     if (!(hs > 0)) throw_data("", "internal: sample times must increase");
     const int m = hs <= max_step ? 1 : static_cast<int>(std::ceil(hs / max_step - 1e-9));
     const double h = m == 1 ? hs : hs / m;
-    if (!(std::abs(h - map.h) <= 1e-9 * h)) map = Integrator::step_map(constants.alpha_z,
-                                                                       constants.beta_z, h);
+    if (!(std::abs(h - map.h) <= 1e-9 * h))
+      map = Integrator::step_map(constants.alpha_z, constants.beta_z, h);
     for (int q = 1; q <= m; ++q) {
       const Point end = point(q < m ? s0 + q * ((s1 - s0) / m) : s1);
       grid.reach(start.cell, end.cell + 1);
