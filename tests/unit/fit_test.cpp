@@ -450,8 +450,8 @@ Eigen::MatrixXd explicit_traj_solution(const Trajectory& d, const FitOptions& o)
 TEST(Fit, TrajGivesTheWeightsOfTheExplicitLeastSquaresOverTheIntegratorsResponses) {
   // fit.cpp never makes S: it integrates the unit responses together and folds each row into
   // the normal equations. Against the explicit S and QR, only rounding may differ (measured
-  // 2026-12-18: at most 1e-12 of the largest weight up to 25 basis functions, 5.8e-10 at 100,
-  // whose normal equations are worse conditioned; the positions 7e-13 of the range).
+  // 2026-12-18: at most 2e-12 of the largest weight up to 25 basis functions, 8e-10 at 100,
+  // whose normal equations are worse conditioned; the positions 8e-13 of the range).
   struct Case {
     const char* what;
     Trajectory d;

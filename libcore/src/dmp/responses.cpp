@@ -163,6 +163,37 @@ void step_units(int count, const Integrator::StepMap& map, double h, const Point
   }
 }
 
+// sums[q][r] += weight * sum_j x_j[q] x_j[r] for r >= q, over `rows` rows x_j of `width` values
+// (row-major): the upper part of row q of [S^T W S, S^T W R] from rows [s_j, r_j]. Four rows at
+// a time, so that each sum is loaded and stored once per four rows.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx", "default")))
+#endif
+void accumulate_rows(const double* __restrict x, Eigen::Index rows, int unknowns, int width,
+                     double weight, double* __restrict sums) {
+  Eigen::Index j = 0;
+  for (; j + 4 <= rows; j += 4) {
+    const double* __restrict x0 = x + j * width;
+    const double* __restrict x1 = x0 + width;
+    const double* __restrict x2 = x1 + width;
+    const double* __restrict x3 = x2 + width;
+    for (int q = 0; q < unknowns; ++q) {
+      const double a0 = weight * x0[q], a1 = weight * x1[q], a2 = weight * x2[q],
+                   a3 = weight * x3[q];
+      double* __restrict out = sums + q * width;
+      for (int r = q; r < width; ++r) out[r] += a0 * x0[r] + a1 * x1[r] + a2 * x2[r] + a3 * x3[r];
+    }
+  }
+  for (; j < rows; ++j) {
+    const double* __restrict x0 = x + j * width;
+    for (int q = 0; q < unknowns; ++q) {
+      const double a0 = weight * x0[q];
+      double* __restrict out = sums + q * width;
+      for (int r = q; r < width; ++r) out[r] += a0 * x0[r];
+    }
+  }
+}
+
 }  // namespace
 
 TrajEquations traj_normal_equations(const Trajectory& demo, Eigen::Index tail, double tail_dt,
@@ -191,21 +222,16 @@ TrajEquations traj_normal_equations(const Trajectory& demo, Eigen::Index tail, d
   z[units.z0] = tau * (1 / tau);
 
   // Rows [s_j, r_j] are gathered in blocks X = [S_b R_b] (row-major: a row is contiguous) and
-  // folded into S^T W S (its lower triangle: half the work of a full product) and S^T W R a
-  // block at a time, never across the end of the demonstration (its weight).
+  // folded into S^T W S (its lower triangle) and S^T W R a block at a time, never across the
+  // end of the demonstration (its weight).
   const Eigen::Index width = unknowns + dofs;
   // (About 32 kB: larger buffers are given back to the kernel when freed and fault again.)
   const Eigen::Index block = std::clamp<Eigen::Index>(4096 / width, 32, 256);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x_block(block, width);
-  TrajEquations eq;
-  eq.normal = Eigen::MatrixXd::Zero(unknowns, unknowns);
-  eq.rhs = Eigen::MatrixXd::Zero(unknowns, dofs);
+  Eigen::VectorXd sums = Eigen::VectorXd::Zero(unknowns * width);
   Eigen::Index filled = 0;
   const auto flush = [&](double weight) {
-    if (filled == 0) return;
-    const auto s = x_block.topLeftCorner(filled, unknowns);
-    eq.normal.selfadjointView<Eigen::Lower>().rankUpdate(s.transpose(), weight);
-    eq.rhs.noalias() += weight * (s.transpose() * x_block.topRightCorner(filled, dofs));
+    accumulate_rows(x_block.data(), filled, unknowns, static_cast<int>(width), weight, sums.data());
     filled = 0;
   };
   const auto record = [&](Eigen::Index j) {
@@ -246,6 +272,13 @@ TrajEquations traj_normal_equations(const Trajectory& demo, Eigen::Index tail, d
     s0 = s1;
   }
   flush(rest_weight);
+  TrajEquations eq;
+  eq.normal = Eigen::MatrixXd::Zero(unknowns, unknowns);
+  eq.rhs.resize(unknowns, dofs);
+  for (int q = 0; q < unknowns; ++q) {
+    for (int r = q; r < unknowns; ++r) eq.normal(r, q) = sums[q * width + r];
+    for (Eigen::Index d = 0; d < dofs; ++d) eq.rhs(q, d) = sums[q * width + unknowns + d];
+  }
   return eq;
 }
 
