@@ -41,6 +41,11 @@ CMD's outcome meets the target; write the best movement as a dmp row.
       --radius R           model: first trust radius, times sigma (default 8)
       --widen N            model: failed steps in a row before the subspace
                            widens (default 2)
+      --broyden            model: between probe sets, Broyden's rank-1 update of
+                           the Jacobian after each step instead of a new fit
+      --shrink F           model: probes and the radius after a widening times
+                           the centre's error over the start's, at least F
+                           (0 < F <= 1, default 1: fixed)
   -s, --seed N             seed of the exploration (default 1)
       --precision E        stop when the error is at most E (default 0.01)
       --tolerance C[+C...]=T[,...]  stop instead when every group of target
@@ -83,7 +88,9 @@ int main(int argc, char** argv) {
       directions,
       probe,
       radius,
-      widen
+      widen,
+      broyden,
+      shrink
     };
     using cli::precision_code, cli::success_code, cli::max_rollouts_code, cli::dt_code,
         cli::binary_code;
@@ -103,6 +110,8 @@ int main(int argc, char** argv) {
                                    {"probe", required_argument, nullptr, probe},
                                    {"radius", required_argument, nullptr, radius},
                                    {"widen", required_argument, nullptr, widen},
+                                   {"broyden", no_argument, nullptr, broyden},
+                                   {"shrink", required_argument, nullptr, shrink},
                                    {"seed", required_argument, nullptr, 's'},
                                    {"precision", required_argument, nullptr, precision_code},
                                    {"success", required_argument, nullptr, success_code},
@@ -124,7 +133,8 @@ int main(int argc, char** argv) {
       if (c == decay || c == adapt || c == clip || c == best || c == per_update || c == batch)
         power_only.emplace_back(name);
       if (c == population) cmaes_only.emplace_back(name);
-      if (c == directions || c == probe || c == radius || c == widen) model_only.emplace_back(name);
+      if (c == directions || c == probe || c == radius || c == widen || c == broyden || c == shrink)
+        model_only.emplace_back(name);
       if (run.handle(c, optarg)) continue;
       switch (c) {
         case reward_scale_opt: reward_scale = cli::parse_positive("--reward-scale", optarg); break;
@@ -168,6 +178,11 @@ int main(int argc, char** argv) {
         case probe: learn.model.probe = cli::parse_positive("--probe", optarg); break;
         case radius: learn.model.radius = cli::parse_positive("--radius", optarg); break;
         case widen: learn.model.stall = cli::parse_int("--widen", optarg, 1, 1000000); break;
+        case broyden: learn.model.broyden = true; break;
+        case shrink:
+          learn.model.shrink = cli::parse_positive("--shrink", optarg);
+          if (learn.model.shrink > 1) throw_usage("--shrink must be at most 1");
+          break;
         case 's': learn.seed = cli::parse_seed("--seed", optarg); break;
         case tolerance:
           tolerance_text = optarg;

@@ -150,6 +150,8 @@ l learn list:w,g,tau,release
 - probe value
 - radius value
 - widen value
+- broyden -
+- shrink value
 s seed value
 - precision value
 - tolerance value

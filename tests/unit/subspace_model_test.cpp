@@ -10,6 +10,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace dmptk;
 using namespace dmptk::test;
 
@@ -239,6 +241,128 @@ TEST(SubspaceModel, ReachesANonlinearTargetDeterministically) {
   EXPECT_NEAR(cut.error, best, 1e-15);
 }
 
+TEST(SubspaceModel, BroydenUpdateIsTheLeastChangeThatMeetsTheSecant) {
+  // J' dz = dr (the secant), J' v = J v for v orthogonal to dz, and |J' - J|_F equals
+  // |dr - J dz| / |dz|, the least any J' with J' dz = dr can change J (Cauchy-Schwarz).
+  Rng rng(21);
+  Eigen::MatrixXd j(3, 5);
+  Eigen::VectorXd dz(5), dr(3), v(5);
+  for (Eigen::Index i = 0; i < j.size(); ++i) j.data()[i] = rng.normal();
+  for (int i = 0; i < 5; ++i) dz[i] = rng.normal(), v[i] = rng.normal();
+  for (int i = 0; i < 3; ++i) dr[i] = rng.normal();
+  v -= dz * (dz.dot(v) / dz.squaredNorm());
+  const Eigen::MatrixXd k = SubspaceModel::broyden_update(j, dz, dr);
+  EXPECT_LT((k * dz - dr).norm(), 1e-12);
+  EXPECT_LT((k * v - j * v).norm(), 1e-12);
+  EXPECT_NEAR((k - j).norm(), (dr - j * dz).norm() / dz.norm(), 1e-12);
+}
+
+TEST(SubspaceModel, BroydenStepsOnALinearOutcomeNeedNoNewProbes) {
+  // A linear outcome far away (radius 0.5 sigma_0): one probe set, then steps of the trust
+  // radius only; Broyden keeps the probes' exact Jacobian, the model's a is the centre's
+  // residual, and every step is the one that minimises the linear residual at the radius,
+  // until the minimum-norm step fits inside it and lands.
+  const int n = 4, m = 2;
+  Linear f = linear(m, n, 6);
+  f.b *= 4;
+  const Eigen::VectorXd theta0 = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(n, 0.1);
+  ModelOptions o;
+  o.directions = n;
+  o.probe = 1;
+  o.radius = 0.5;
+  o.broyden = true;
+  SubspaceModel model(theta0, sigma, f(theta0), o, 7);
+  answer(model, f);
+  const Eigen::MatrixXd exact = f.a * sigma.asDiagonal() * model.basis();
+  int steps = 0;
+  while (model.centre_error() > 1e-9 && steps < 60) {
+    ASSERT_FALSE(model.probing());
+    ASSERT_EQ(model.propose().size(), 1u);
+    EXPECT_LT((model.jacobian() - exact).norm(), 1e-9);
+    EXPECT_LT((model.model_residual() - f(model.centre())).norm(), 1e-12);
+    const Eigen::VectorXd centre = model.centre();
+    const Eigen::VectorXd du = (model.propose()[0] - centre).cwiseQuotient(sigma);
+    const Eigen::VectorXd gn = min_norm(f.a * sigma.asDiagonal(), f(centre));
+    if (gn.norm() <= model.radius()) {
+      EXPECT_LT((du - gn).norm(), 1e-9);
+    } else {
+      const Eigen::VectorXd lm = SubspaceModel::trust_step(exact, f(centre), model.radius());
+      EXPECT_LT((du - model.basis() * lm).norm(), 1e-9);
+    }
+    answer(model, f);
+    ++steps;
+  }
+  EXPECT_LE(model.centre_error(), 1e-9);
+  EXPECT_GT(steps, 2);
+  EXPECT_EQ(model.updates(), steps + 1);  // one probe set
+}
+
+TEST(SubspaceModel, BroydenMeetsTheSecantOfANonlinearStep) {
+  // r = A theta + c |theta|^2 + b: after a step, the model's Jacobian maps the step (in z)
+  // to the observed change of the residual, whether the step was taken or not.
+  const int n = 5, m = 3;
+  const Linear f = linear(m, n, 12);
+  const Eigen::Vector3d c(0.5, -0.3, 0.8);
+  auto g = [&](const Eigen::VectorXd& t) -> Eigen::VectorXd {
+    return f.a * t + c * t.squaredNorm() + f.b;
+  };
+  const Eigen::VectorXd theta0 = Eigen::VectorXd::Constant(n, 0.3);
+  const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(n, 0.05);
+  ModelOptions o;
+  o.directions = n;
+  o.probe = 1;
+  o.radius = 6;
+  o.broyden = true;
+  o.stall = 100;
+  SubspaceModel model(theta0, sigma, g(theta0), o, 4);
+  auto tell = [&] {
+    const std::vector<Eigen::VectorXd> thetas = model.propose();
+    std::vector<Eigen::VectorXd> rs;
+    for (const Eigen::VectorXd& t : thetas) rs.push_back(g(t));
+    model.tell(thetas, rs);
+  };
+  tell();
+  for (int k = 0; k < 4; ++k) {
+    ASSERT_FALSE(model.probing());
+    const Eigen::VectorXd from = model.centre(), to = model.propose()[0];
+    const Eigen::VectorXd dz = model.basis().transpose() * (to - from).cwiseQuotient(sigma);
+    tell();
+    EXPECT_LT((model.jacobian() * dz - (g(to) - g(from))).norm(), 1e-9);
+  }
+}
+
+TEST(SubspaceModel, ShrinkScalesTheProbesAndTheRadiusWithTheError) {
+  // Three outcome dimensions, two directions (as WidensWhenTheSubspaceCannotMeetTheTarget):
+  // the probes, the least-squares step (the error falls), a zero step, so the subspace widens;
+  // its probes are H max(e_c / e_0, F) from the centre and the radius is D times the same.
+  const int n = 6, m = 3;
+  const Linear f = linear(m, n, 8);
+  const Eigen::VectorXd theta0 = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(n, 0.1);
+  for (const double floor : {0.01, 0.99}) {
+    ModelOptions o;
+    o.directions = 2;
+    o.probe = 2;
+    o.radius = 1e6;
+    o.shrink = floor;
+    SubspaceModel model(theta0, sigma, f(theta0), o, 5);
+    for (const Eigen::VectorXd& p : model.propose())  // the first set: the full H
+      EXPECT_NEAR((p - theta0).cwiseQuotient(sigma).norm(), 2, 1e-12);
+    answer(model, f);
+    ASSERT_FALSE(model.probing());
+    answer(model, f);
+    ASSERT_TRUE(model.probing());
+    ASSERT_EQ(model.propose().size(), 4u);
+    const double ratio = model.centre_error() / f(theta0).norm();
+    ASSERT_LT(ratio, 0.99);
+    const double scale = std::max(ratio, floor);
+    for (const Eigen::VectorXd& p : model.propose())
+      EXPECT_NEAR((p - model.centre()).cwiseQuotient(sigma).norm(), 2 * scale, 1e-12);
+    EXPECT_NEAR(model.radius(), 1e6 * scale, 1e-6);
+  }
+}
+
 TEST(SubspaceModel, RejectsBadOptions) {
   const Eigen::VectorXd theta = Eigen::VectorXd::Zero(3), sigma = Eigen::VectorXd::Ones(3);
   const Eigen::VectorXd r = Eigen::VectorXd::Ones(2);
@@ -254,6 +378,11 @@ TEST(SubspaceModel, RejectsBadOptions) {
   o = {};
   o.stall = 0;
   EXPECT_THROW(SubspaceModel(theta, sigma, r, o, 1), Error);
+  for (const double shrink : {0.0, -0.5, 1.5}) {
+    o = {};
+    o.shrink = shrink;
+    EXPECT_THROW(SubspaceModel(theta, sigma, r, o, 1), Error);
+  }
   EXPECT_THROW(SubspaceModel(theta, Eigen::VectorXd::Zero(3), r, {}, 1), Error);
   EXPECT_THROW(SubspaceModel(theta, sigma, Eigen::VectorXd(0), {}, 1), Error);
   // More directions than parameters: the subspace is the whole space.

@@ -18,6 +18,7 @@ SubspaceModel::SubspaceModel(Eigen::VectorXd theta, Eigen::VectorXd sigma,
       theta_c_(std::move(theta)),
       r_c_(std::move(residual)),
       radius_(options.radius),
+      probe_(options.probe),
       rng_(seed) {
   const auto n = theta0_.size();
   if (n < 1 || sigma_.size() != n || !(sigma_.array() > 0).all())
@@ -29,6 +30,8 @@ SubspaceModel::SubspaceModel(Eigen::VectorXd theta, Eigen::VectorXd sigma,
   if (!(options_.probe > 0) || !(options_.radius > 0) || !std::isfinite(options_.probe) ||
       !std::isfinite(options_.radius))
     throw_usage("the model's probe and radius must be positive");
+  if (!(options_.shrink > 0 && options_.shrink <= 1))
+    throw_usage(parameter("shrink", "the model's shrink floor") + " must be in (0, 1]");
   if (options_.stall < 1)
     throw_usage(parameter("stall", "the model's failed steps") + " must be at least 1");
   u_c_ = Eigen::VectorXd::Zero(n);
@@ -39,6 +42,12 @@ SubspaceModel::SubspaceModel(Eigen::VectorXd theta, Eigen::VectorXd sigma,
   size_ = static_cast<int>(std::min<Eigen::Index>(options_.directions, n));
   grow(size_);
   probe_all();
+}
+
+double SubspaceModel::scale() const {
+  if (options_.shrink >= 1) return 1;
+  const double e0 = rs_.front().norm();
+  return e0 > 0 ? std::clamp(r_c_.norm() / e0, options_.shrink, 1.0) : 1.0;
 }
 
 Eigen::VectorXd SubspaceModel::to_u(const Eigen::VectorXd& theta) const {
@@ -75,7 +84,10 @@ void SubspaceModel::rebase() {
   // J, lifted to u: B J^T) and the last step taken, orthonormalized, up to size - 1 of them;
   // fill up with new random directions.
   const auto n = theta0_.size();
-  if (size_ == n) return;  // the whole space: nothing to choose
+  if (size_ == n) {  // the whole space: nothing to choose, only to complete
+    grow(size_ - static_cast<int>(b_.cols()));
+    return;
+  }
   Eigen::MatrixXd kept(n, j_.rows() + 1);
   kept.leftCols(j_.rows()) = b_ * j_.transpose();
   kept.col(j_.rows()) = step_u_;
@@ -97,7 +109,7 @@ void SubspaceModel::widen() {
     size_ = static_cast<int>(std::min<Eigen::Index>(n, size_ + options_.directions));
     rebase();
   }
-  radius_ = options_.radius;
+  radius_ = options_.radius * scale();
   probe_all();
 }
 
@@ -105,8 +117,9 @@ void SubspaceModel::probe_all() {
   probing_ = true;
   failures_ = 0;
   proposal_.clear();
+  probe_ = options_.probe * scale();
   for (Eigen::Index j = 0; j < b_.cols(); ++j)
-    proposal_.push_back(to_theta(u_c_ + options_.probe * b_.col(j)));
+    proposal_.push_back(to_theta(u_c_ + probe_ * b_.col(j)));
 }
 
 void SubspaceModel::propose_step() {
@@ -143,6 +156,11 @@ Eigen::VectorXd SubspaceModel::trust_step(const Eigen::MatrixXd& j, const Eigen:
   return dz * std::min(1.0, radius / dz.norm());
 }
 
+Eigen::MatrixXd SubspaceModel::broyden_update(const Eigen::MatrixXd& j, const Eigen::VectorXd& dz,
+                                              const Eigen::VectorXd& dr) {
+  return j + (dr - j * dz) * dz.transpose() / dz.squaredNorm();
+}
+
 void SubspaceModel::fit() {
   // The local linear model r ~ a + J z over every roll-out told, z = B^T (u - u_c), weighted by
   // exp(-|u - u_c|^2 / (2 rho^2)) with rho the larger of the radius and twice the probe: a
@@ -150,7 +168,7 @@ void SubspaceModel::fit() {
   // interpolating it. Its a replaces r_c in the step.
   const auto k = b_.cols();
   const auto count = static_cast<Eigen::Index>(us_.size());
-  const double rho = std::max(radius_, 2 * options_.probe);
+  const double rho = std::max(radius_, 2 * probe_);
   // A roll-out of more than 3 times the centre's error is a cliff, not local, unless too few
   // are left to fit.
   Eigen::Index local = 0;
@@ -196,13 +214,16 @@ void SubspaceModel::tell(const std::vector<Eigen::VectorXd>& thetas,
       if (residuals[i].norm() < best_error) best_error = residuals[best = i].norm();
     if (best < thetas.size()) move_centre(thetas[best], residuals[best]);
     fit();
+    if (options_.broyden) a_ = r_c_;
     probing_ = false;
     propose_step();
     return;
   }
   // A step: taken when the error fell (the radius doubles when the step was at it), else the
   // radius halves; the model is fitted again either way.
-  const double length = (b_.transpose() * (to_u(thetas[0]) - u_c_)).norm();
+  const Eigen::VectorXd dz = b_.transpose() * (to_u(thetas[0]) - u_c_);
+  const double length = dz.norm();
+  if (options_.broyden && length > 0) j_ = broyden_update(j_, dz, residuals[0] - r_c_);
   if (residuals[0].norm() < r_c_.norm()) {
     if (length >= 0.99 * radius_) radius_ *= 2;
     failures_ = 0;
@@ -215,7 +236,10 @@ void SubspaceModel::tell(const std::vector<Eigen::VectorXd>& thetas,
       return;
     }
   }
-  fit();
+  if (options_.broyden)
+    a_ = r_c_;
+  else
+    fit();
   propose_step();
 }
 

@@ -22,6 +22,13 @@
 //    n): B keeps J's rows lifted to u (B J^T) and the last step, and random directions fill
 //    it; all of B is probed at the centre, and D is reset. A subspace that is already the whole
 //    space gets a new random basis instead.
+//  - Broyden (option): the model is fitted after a probe set only; after each step dz with
+//    the residual's change dr, taken or not, J += (dr - J dz) dz^T / |dz|^2 (Broyden's rank-1
+//    "good" update: the least change of J, in the Frobenius norm, that satisfies the secant
+//    J dz = dr), and the model's a is the centre's residual r_c itself.
+//  - Shrink (option, F < 1): a probe set's H and the radius D it resets to are scaled by
+//    max(e_c / e_0, F), e_c the centre's error and e_0 the start's: near the target the
+//    probes measure the outcome at the scale of the step still to make.
 #pragma once
 
 #include "dmptk/core/rng.hpp"
@@ -34,10 +41,12 @@
 namespace dmptk {
 
 struct ModelOptions {
-  int directions = 34;  // k: the subspace's first size, and its growth at a stall
-  double probe = 8.0;   // H: a probe's length, in units of sigma_0
-  double radius = 8.0;  // the first trust radius D, in units of sigma_0
-  int stall = 2;        // failed steps in a row before the subspace grows
+  int directions = 34;   // k: the subspace's first size, and its growth at a stall
+  double probe = 8.0;    // H: a probe's length, in units of sigma_0
+  double radius = 8.0;   // the first trust radius D, in units of sigma_0
+  int stall = 2;         // failed steps in a row before the subspace grows
+  bool broyden = false;  // between probe sets, rank-1 updates of J instead of fits
+  double shrink = 1;     // F: probes and reset radius times max(e_c / e_0, F); 1: fixed
 };
 
 class SubspaceModel {
@@ -65,9 +74,13 @@ class SubspaceModel {
   // The step of length `radius` that minimises |r + J dz| (Levenberg-Marquardt's).
   static Eigen::VectorXd trust_step(const Eigen::MatrixXd& j, const Eigen::VectorXd& r,
                                     double radius);
+  // Broyden's update of J for the step dz (nonzero) and the residual's change dr.
+  static Eigen::MatrixXd broyden_update(const Eigen::MatrixXd& j, const Eigen::VectorXd& dz,
+                                        const Eigen::VectorXd& dr);
 
  private:
   Eigen::VectorXd to_u(const Eigen::VectorXd& theta) const;
+  double scale() const;  // max(e_c / e_0, F)
   Eigen::VectorXd to_theta(const Eigen::VectorXd& u) const;
   void grow(int count);
   void add_direction(Eigen::VectorXd v);
@@ -84,7 +97,7 @@ class SubspaceModel {
   Eigen::MatrixXd b_, j_;
   std::vector<Eigen::VectorXd> proposal_;
   bool probing_ = true;
-  double radius_;
+  double radius_, probe_;  // D, and the probe set's H
   int failures_ = 0, size_ = 0;
   long updates_ = 0;
   Rng rng_;
