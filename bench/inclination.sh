@@ -22,7 +22,8 @@
 #   sh bench/inclination.sh [BUILD_DIR]   (default build/release)
 # Environment: TARGETS (100), BUDGET (3000 roll-outs), JOBS (2), ANGLE_OFFSET,
 # ANGLE_WEIGHT (16), SIGMA (w=0.05,g=0.01,tau=0.01), WORLD (kinematic), RUNS,
-# KEEP, MODEL (extra options of the model runs).
+# KEEP, MODEL (extra options of the model runs; bench/README.md measured
+# MODEL='--broyden --directions 3 --shrink 0.125').
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/release}
