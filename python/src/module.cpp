@@ -1036,7 +1036,7 @@ Keywords as manifold-learn's options (step, stop_on_update, tolerance, stall, re
          std::optional<long> batch, std::optional<long> rollouts_per_update,
          std::optional<long> population, std::optional<long> directions,
          std::optional<double> probe, std::optional<double> radius, std::optional<long> widen,
-         std::uint64_t seed, double precision, std::optional<std::string> tolerance,
+         bool broyden, std::optional<double> shrink, std::uint64_t seed, double precision, std::optional<std::string> tolerance,
          std::optional<std::string> success, long max_rollouts, std::optional<double> dt,
          double reward_scale, const py::object& weights, const std::string& reward, long repeats,
          std::optional<std::string> log, std::optional<std::string> resume,
@@ -1097,6 +1097,13 @@ Keywords as manifold-learn's options (step, stop_on_update, tolerance, stall, re
         if (widen) {
           model_only.emplace_back("widen");
           learn.model.stall = static_cast<int>(whole("widen", *widen, 1, 1000000));
+        }
+        learn.model.broyden = broyden;
+        if (broyden) model_only.emplace_back("broyden");
+        if (shrink) {
+          model_only.emplace_back("shrink");
+          learn.model.shrink = positive("shrink", *shrink);
+          if (*shrink > 1) throw_usage("shrink must be at most 1");
         }
         learn.seed = seed;
         cli::LearnerOptions run =
@@ -1164,7 +1171,8 @@ Keywords as manifold-learn's options (step, stop_on_update, tolerance, stall, re
       "decay"_a = py::none(), "adapt_variance"_a = false, "sigma_clip"_a = py::none(),
       "best"_a = py::none(), "batch"_a = py::none(), "rollouts_per_update"_a = py::none(),
       "population"_a = py::none(), "directions"_a = py::none(), "probe"_a = py::none(),
-      "radius"_a = py::none(), "widen"_a = py::none(), "seed"_a = 1, "precision"_a = 0.01,
+      "radius"_a = py::none(), "widen"_a = py::none(), "broyden"_a = false,
+      "shrink"_a = py::none(), "seed"_a = 1, "precision"_a = 0.01,
       "tolerance"_a = py::none(), "success"_a = py::none(), "max_rollouts"_a = 200,
       "dt"_a = py::none(), "reward_scale"_a = 1.0, "weights"_a = py::none(), "reward"_a = "exp",
       "repeats"_a = 1, "log"_a = py::none(), "resume"_a = py::none(), "log_section"_a = py::none(),
@@ -1173,7 +1181,7 @@ Keywords as manifold-learn's options (step, stop_on_update, tolerance, stall, re
 (a trust-region Gauss-Newton step on a local linear model) until env's outcome meets target.
 env as for manifold_learn, called in this process. Keywords as power-learn's options; those of
 one method (decay, adapt_variance, sigma_clip, best, batch: power; population: cmaes;
-directions, probe, radius, widen: model) are errors with another.)");
+directions, probe, radius, widen, broyden, shrink: model) are errors with another.)");
 
   m.def("serve", &serve, "env"_a, "columns"_a = std::vector<std::string>{},
         R"(Runs env as a roll-out environment over standard input and output (the tools'
