@@ -49,6 +49,15 @@ Eigen::VectorXd min_norm(const Eigen::MatrixXd& m, const Eigen::VectorXd& r) {
   return -m.transpose() * (m * m.transpose()).llt().solve(r);
 }
 
+// The model's options for the whole space of n parameters, probes of 1 sigma_0.
+ModelOptions whole_space(int n, double radius) {
+  ModelOptions o;
+  o.directions = n;
+  o.probe = 1;
+  o.radius = radius;
+  return o;
+}
+
 }  // namespace
 
 TEST(SubspaceModel, FullSpaceStepIsTheMinimumNormSolution) {
@@ -57,10 +66,7 @@ TEST(SubspaceModel, FullSpaceStepIsTheMinimumNormSolution) {
   const Eigen::VectorXd theta0 = Eigen::VectorXd::LinSpaced(n, -0.5, 0.5);
   Eigen::VectorXd sigma(n);
   sigma << 0.1, 0.2, 0.05, 0.3, 0.15;
-  ModelOptions o;
-  o.directions = n;
-  o.probe = 1;
-  o.radius = 1e6;
+  ModelOptions o = whole_space(n, 1e6);
   SubspaceModel model(theta0, sigma, f(theta0), o, 9);
   EXPECT_TRUE(model.probing());
   const std::vector<Eigen::VectorXd> probes = answer(model, f);
@@ -112,10 +118,7 @@ TEST(SubspaceModel, TrustRadiusShortensTheStepAndDoublesAfterIt) {
   f.b *= 100;  // far away: the Gauss-Newton step is much longer than the radius
   const Eigen::VectorXd theta0 = Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(n, 0.1);
-  ModelOptions o;
-  o.directions = n;
-  o.probe = 1;
-  o.radius = 0.5;
+  ModelOptions o = whole_space(n, 0.5);
   SubspaceModel model(theta0, sigma, f(theta0), o, 7);
   answer(model, f);
   const Eigen::VectorXd centre = model.centre();
@@ -267,10 +270,7 @@ TEST(SubspaceModel, BroydenStepsOnALinearOutcomeNeedNoNewProbes) {
   f.b *= 4;
   const Eigen::VectorXd theta0 = Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(n, 0.1);
-  ModelOptions o;
-  o.directions = n;
-  o.probe = 1;
-  o.radius = 0.5;
+  ModelOptions o = whole_space(n, 0.5);
   o.broyden = true;
   SubspaceModel model(theta0, sigma, f(theta0), o, 7);
   answer(model, f);
@@ -309,10 +309,7 @@ TEST(SubspaceModel, BroydenMeetsTheSecantOfANonlinearStep) {
   };
   const Eigen::VectorXd theta0 = Eigen::VectorXd::Constant(n, 0.3);
   const Eigen::VectorXd sigma = Eigen::VectorXd::Constant(n, 0.05);
-  ModelOptions o;
-  o.directions = n;
-  o.probe = 1;
-  o.radius = 6;
+  ModelOptions o = whole_space(n, 6);
   o.broyden = true;
   o.stall = 100;
   SubspaceModel model(theta0, sigma, g(theta0), o, 4);
