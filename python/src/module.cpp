@@ -677,8 +677,7 @@ Arrays are copied in and out.)")
         return fit_dmp(d, f);
       },
       "demo"_a, "method"_a = "traj", "rest_weight"_a = 0.3, "loss"_a = "huber",
-      "loss_scale"_a = -1.0,
-      "max_iterations"_a = 100,
+      "loss_scale"_a = -1.0, "max_iterations"_a = 100,
       R"(Fits a DMP to one demonstration (a trajectory Table or Trajectory), as dmp-fit.
 Model keywords: basis=25, alpha_z=48, beta_z=alpha_z/4, alpha_x=2, width_scale=1,
 forcing_scale='none', ridge=1e-9, window=3, rest_tail=0.5.)");
@@ -1036,9 +1035,10 @@ Keywords as manifold-learn's options (step, stop_on_update, tolerance, stall, re
          std::optional<long> batch, std::optional<long> rollouts_per_update,
          std::optional<long> population, std::optional<long> directions,
          std::optional<double> probe, std::optional<double> radius, std::optional<long> widen,
-         bool broyden, std::optional<double> shrink, std::uint64_t seed, double precision, std::optional<std::string> tolerance,
-         std::optional<std::string> success, long max_rollouts, std::optional<double> dt,
-         double reward_scale, const py::object& weights, const std::string& reward, long repeats,
+         bool broyden, std::optional<double> shrink, std::uint64_t seed, double precision,
+         std::optional<std::string> tolerance, std::optional<std::string> success,
+         long max_rollouts, std::optional<double> dt, double reward_scale,
+         const py::object& weights, const std::string& reward, long repeats,
          std::optional<std::string> log, std::optional<std::string> resume,
          std::optional<std::string> log_section, std::vector<std::string> columns) {
         // As power-learn's options, checked in its order.
@@ -1171,12 +1171,11 @@ Keywords as manifold-learn's options (step, stop_on_update, tolerance, stall, re
       "decay"_a = py::none(), "adapt_variance"_a = false, "sigma_clip"_a = py::none(),
       "best"_a = py::none(), "batch"_a = py::none(), "rollouts_per_update"_a = py::none(),
       "population"_a = py::none(), "directions"_a = py::none(), "probe"_a = py::none(),
-      "radius"_a = py::none(), "widen"_a = py::none(), "broyden"_a = false,
-      "shrink"_a = py::none(), "seed"_a = 1, "precision"_a = 0.01,
-      "tolerance"_a = py::none(), "success"_a = py::none(), "max_rollouts"_a = 200,
-      "dt"_a = py::none(), "reward_scale"_a = 1.0, "weights"_a = py::none(), "reward"_a = "exp",
-      "repeats"_a = 1, "log"_a = py::none(), "resume"_a = py::none(), "log_section"_a = py::none(),
-      "columns"_a = std::vector<std::string>{},
+      "radius"_a = py::none(), "widen"_a = py::none(), "broyden"_a = false, "shrink"_a = py::none(),
+      "seed"_a = 1, "precision"_a = 0.01, "tolerance"_a = py::none(), "success"_a = py::none(),
+      "max_rollouts"_a = 200, "dt"_a = py::none(), "reward_scale"_a = 1.0, "weights"_a = py::none(),
+      "reward"_a = "exp", "repeats"_a = 1, "log"_a = py::none(), "resume"_a = py::none(),
+      "log_section"_a = py::none(), "columns"_a = std::vector<std::string>{},
       R"(Stage 3, as power-learn: learns theta of start by PoWER (eq. 13), CMA-ES or the model
 (a trust-region Gauss-Newton step on a local linear model) until env's outcome meets target.
 env as for manifold_learn, called in this process. Keywords as power-learn's options; those of

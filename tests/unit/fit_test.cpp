@@ -478,9 +478,9 @@ TEST(Fit, TrajGivesTheWeightsOfTheExplicitLeastSquaresOverTheIntegratorsResponse
     Trajectory moving;  // starts at 2 range/s: the fit has z0 as an unknown too
     moving.dofs = {"x"};
     moving.t = Eigen::VectorXd::LinSpaced(501, 0, 1);
-    moving.y = (2 * moving.t.array() - 2 * moving.t.array().cube() +
-                moving.t.array().square().square())
-                   .matrix();
+    moving.y =
+        (2 * moving.t.array() - 2 * moving.t.array().cube() + moving.t.array().square().square())
+            .matrix();
     add("moving start", moving, 10, 0.5, 0.3, 1e-9);
   }
   {
